@@ -5,5 +5,8 @@
 //! NED earth axes; Euler angles 3-2-1. See `DESIGN.md` for the equations.
 
 pub mod physics;
+pub mod fmi2;
 
 pub use physics::config::{AircraftConfig, ConfigError};
+pub use physics::model::{Controls, Model, ModelError};
+pub use physics::rotor::mbc::BladeMode;

@@ -4,8 +4,18 @@
 //! (x forward, y right, z down) relative to the centre of gravity.
 //! The model holds a *list* of main rotors, so a tandem or side-by-side
 //! configuration is a data change, not a code change.
+//!
+//! Entry points:
+//! - [`load_aircraft`]: a built-in aircraft by name (case-insensitive) or a TOML file path;
+//! - [`from_toml_str`]: parse and validate TOML text;
+//! - [`AircraftConfig::validate`]: the physical checks alone;
+//! - [`BUILTIN_AIRCRAFT`] and [`builtin`]: the aircraft embedded in the crate.
+//!
+//! Every failure is a [`ConfigError`] naming the file, the key path
+//! (`main_rotor[0].radius` style) and the problem in one line.
 
 use serde::Deserialize;
+use serde_path_to_error::Segment;
 
 /// A complete aircraft.
 #[derive(Debug, Clone, Deserialize)]
@@ -195,3 +205,519 @@ impl std::fmt::Display for ConfigError {
 }
 
 impl std::error::Error for ConfigError {}
+
+impl ConfigError {
+    fn new(file: &str, key: impl Into<String>, problem: impl Into<String>) -> Self {
+        ConfigError {
+            file: file.to_string(),
+            key: key.into(),
+            problem: one_line(&problem.into()),
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Built-in aircraft
+// ---------------------------------------------------------------------------
+
+/// Names of the aircraft embedded in the crate, usable with [`builtin`] and [`load_aircraft`].
+pub const BUILTIN_AIRCRAFT: &[&str] = &["bo105", "aw09"];
+
+/// The embedded TOML texts, in the order of [`BUILTIN_AIRCRAFT`].
+const BUILTIN_TEXTS: &[(&str, &str)] = &[
+    ("bo105", include_str!("../../aircraft/bo105.toml")),
+    ("aw09", include_str!("../../aircraft/aw09.toml")),
+];
+
+/// Canonical name and TOML text of a built-in aircraft (name matched case-insensitively).
+fn find_builtin(name: &str) -> Option<(&'static str, &'static str)> {
+    BUILTIN_TEXTS
+        .iter()
+        .copied()
+        .find(|(builtin_name, _)| builtin_name.eq_ignore_ascii_case(name))
+}
+
+/// The TOML text of a built-in aircraft, e.g. `builtin("bo105")`.
+///
+/// The name is matched case-insensitively; `None` if it is not in [`BUILTIN_AIRCRAFT`].
+pub fn builtin(name: &str) -> Option<&'static str> {
+    find_builtin(name).map(|(_, text)| text)
+}
+
+// ---------------------------------------------------------------------------
+// Loading and parsing
+// ---------------------------------------------------------------------------
+
+/// Load an aircraft by built-in name or by file path, parse it and validate it.
+///
+/// - A built-in name (case-insensitive, see [`BUILTIN_AIRCRAFT`]) gives the embedded
+///   aircraft; errors then name the canonical built-in name as the file.
+/// - Otherwise the argument is read as a TOML file; errors name the path as given.
+/// - If it is neither, the error names the argument and lists the built-ins.
+pub fn load_aircraft(name_or_path: &str) -> Result<AircraftConfig, ConfigError> {
+    if let Some((name, text)) = find_builtin(name_or_path) {
+        return from_toml_str(text, name);
+    }
+    match std::fs::read_to_string(name_or_path) {
+        Ok(text) => from_toml_str(&text, name_or_path),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Err(ConfigError::new(
+            name_or_path,
+            "",
+            format!(
+                "unknown aircraft: not a built-in ({}) and no such file",
+                BUILTIN_AIRCRAFT.join(", ")
+            ),
+        )),
+        Err(e) => Err(ConfigError::new(
+            name_or_path,
+            "",
+            format!("cannot read file: {e}"),
+        )),
+    }
+}
+
+/// Parse an aircraft from TOML text and validate it.
+///
+/// `origin` (a file name or built-in name) becomes [`ConfigError::file`]. Parse errors carry
+/// the key path (`main_rotor[0].radius`) and a one-line problem, with ` (line L)` appended
+/// when the position in the text is known. A missing field is reported under its own key.
+pub fn from_toml_str(text: &str, origin: &str) -> Result<AircraftConfig, ConfigError> {
+    let deserializer = toml::Deserializer::new(text);
+    let config: AircraftConfig = serde_path_to_error::deserialize(deserializer)
+        .map_err(|e| parse_error(text, origin, e.path(), e.inner()))?;
+    config.validate(origin)?;
+    Ok(config)
+}
+
+fn parse_error(
+    text: &str,
+    origin: &str,
+    path: &serde_path_to_error::Path,
+    error: &toml::de::Error,
+) -> ConfigError {
+    let message = one_line(error.message());
+    let mut key = key_from_segments(path);
+    if let Some(field) = missing_field(&message) {
+        // serde's path points at the table that lacks the field: name the field itself.
+        key = join_key(&key, field);
+    }
+    let problem = match error.span() {
+        Some(span) => format!("{message} (line {})", line_of(text, span.start)),
+        None => message,
+    };
+    ConfigError::new(origin, key, problem)
+}
+
+/// The field named by serde's "missing field `x`" message.
+fn missing_field(message: &str) -> Option<&str> {
+    let rest = message.strip_prefix("missing field `")?;
+    let end = rest.find('`')?;
+    Some(&rest[..end])
+}
+
+/// `parent.field`, or `field` at the top level.
+fn join_key(parent: &str, field: &str) -> String {
+    let field = format_key_part(field);
+    if parent.is_empty() {
+        field
+    } else {
+        format!("{parent}.{field}")
+    }
+}
+
+/// A table key as written in a key path: bare if possible, otherwise quoted.
+fn format_key_part(key: &str) -> String {
+    let bare = !key.is_empty()
+        && key
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    if bare {
+        key.to_string()
+    } else {
+        format!("{key:?}")
+    }
+}
+
+/// Key path in `main_rotor[0].radius` form from serde_path_to_error's segments
+/// (whose own display is `main_rotor.0.radius`). An empty path gives an empty key.
+fn key_from_segments<'a>(segments: impl IntoIterator<Item = &'a Segment>) -> String {
+    let mut key = String::new();
+    for segment in segments {
+        match segment {
+            Segment::Seq { index } => key.push_str(&format!("[{index}]")),
+            Segment::Map { key: part } => key = join_key(&key, part),
+            Segment::Enum { variant } => key = join_key(&key, variant),
+            Segment::Unknown => key = join_key(&key, "?"),
+        }
+    }
+    key
+}
+
+/// 1-based line number of a byte offset into `text`.
+fn line_of(text: &str, offset: usize) -> usize {
+    let end = offset.min(text.len());
+    text.as_bytes()[..end]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
+
+/// Collapse a possibly multi-line message into one line ("first; second").
+fn one_line(message: &str) -> String {
+    message
+        .lines()
+        .map(str::trim)
+        .filter(|line| !line.is_empty())
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+// ---------------------------------------------------------------------------
+// Validation
+// ---------------------------------------------------------------------------
+
+/// Largest deviation of `|tail_rotor.thrust_axis|` from 1.
+const UNIT_LENGTH_TOLERANCE: f64 = 1e-6;
+
+/// Allowed number of radial stations per blade.
+const RADIAL_STATIONS: std::ops::RangeInclusive<usize> = 2..=64;
+
+/// Validation helper: builds errors for one origin.
+struct Check<'a> {
+    origin: &'a str,
+}
+
+impl Check<'_> {
+    fn fail(&self, key: impl Into<String>, problem: impl Into<String>) -> ConfigError {
+        ConfigError::new(self.origin, key, problem)
+    }
+
+    fn finite(&self, key: &str, value: f64) -> Result<(), ConfigError> {
+        if value.is_finite() {
+            Ok(())
+        } else {
+            Err(self.fail(key, format!("must be a finite number, got {value}")))
+        }
+    }
+
+    fn finite_all(&self, key: &str, values: &[f64]) -> Result<(), ConfigError> {
+        for (i, &value) in values.iter().enumerate() {
+            self.finite(&format!("{key}[{i}]"), value)?;
+        }
+        Ok(())
+    }
+
+    fn positive(&self, key: &str, value: f64) -> Result<(), ConfigError> {
+        self.finite(key, value)?;
+        if value > 0.0 {
+            Ok(())
+        } else {
+            Err(self.fail(key, format!("must be positive, got {value}")))
+        }
+    }
+
+    fn non_negative(&self, key: &str, value: f64) -> Result<(), ConfigError> {
+        self.finite(key, value)?;
+        if value >= 0.0 {
+            Ok(())
+        } else {
+            Err(self.fail(key, format!("must not be negative, got {value}")))
+        }
+    }
+
+    fn blades(&self, key: &str, blades: usize) -> Result<(), ConfigError> {
+        if blades >= 2 {
+            Ok(())
+        } else {
+            Err(self.fail(
+                key,
+                format!("a rotor needs at least 2 blades, got {blades}"),
+            ))
+        }
+    }
+}
+
+impl AircraftConfig {
+    /// Physical checks of the data; the first violation is returned.
+    ///
+    /// The error names `origin` as the file, the offending key (e.g. `main_rotor[0].radius`)
+    /// and, in the problem, the offending value (e.g. `must be positive, got -4.91`).
+    ///
+    /// Checked: every number finite; mass, inertias, rotor radius/omega/chord/chord_tip/
+    /// lift_slope/cl_max/flap_inertia, tail-rotor radius/chord/omega/lift_slope, surface
+    /// area/lift_slope/cl_max, fuselage reference_speed/reference_density/valid_angle
+    /// positive; drag coefficients, flap_spring, hinge_offset and fuselage scale not
+    /// negative; hinge_offset < radius; at least 2 blades per rotor; 0 <= root_cutout < 1
+    /// with the root cutout outboard of the flap hinge; root_cutout < tip_loss <= 1;
+    /// radial_stations in 2..=64; a unit tail-rotor thrust axis; at least one main rotor
+    /// with unique, non-empty names; Ixx Izz - Ixz^2 > 0.
+    pub fn validate(&self, origin: &str) -> Result<(), ConfigError> {
+        let c = Check { origin };
+
+        let m = &self.mass;
+        c.positive("mass.mass", m.mass)?;
+        c.positive("mass.ixx", m.ixx)?;
+        c.positive("mass.iyy", m.iyy)?;
+        c.positive("mass.izz", m.izz)?;
+        c.finite("mass.ixz", m.ixz)?;
+        let det = m.ixx * m.izz - m.ixz * m.ixz;
+        if det.is_nan() || det <= 0.0 {
+            return Err(c.fail(
+                "mass.ixz",
+                format!(
+                    "inertia matrix not positive definite: ixx*izz - ixz^2 must be positive, \
+                     got {} (ixz = {})",
+                    det, m.ixz
+                ),
+            ));
+        }
+
+        if self.main_rotor.is_empty() {
+            return Err(c.fail(
+                "main_rotor",
+                "at least one main rotor is required, got none",
+            ));
+        }
+        for (i, rotor) in self.main_rotor.iter().enumerate() {
+            validate_main_rotor(&c, &format!("main_rotor[{i}]"), rotor)?;
+            if let Some(j) = self.main_rotor[..i]
+                .iter()
+                .position(|other| other.name == rotor.name)
+            {
+                return Err(c.fail(
+                    format!("main_rotor[{i}].name"),
+                    format!(
+                        "main rotor names must be unique, got {:?} again (also main_rotor[{j}].name)",
+                        rotor.name
+                    ),
+                ));
+            }
+        }
+
+        if let Some(tail) = &self.tail_rotor {
+            validate_tail_rotor(&c, "tail_rotor", tail)?;
+        }
+        if let Some(surface) = &self.horizontal_stabilizer {
+            validate_surface(&c, "horizontal_stabilizer", surface)?;
+        }
+        if let Some(surface) = &self.vertical_stabilizer {
+            validate_surface(&c, "vertical_stabilizer", surface)?;
+        }
+        validate_fuselage(&c, "fuselage", &self.fuselage)
+    }
+}
+
+fn validate_main_rotor(c: &Check, p: &str, r: &MainRotorConfig) -> Result<(), ConfigError> {
+    let k = |field: &str| format!("{p}.{field}");
+    if r.name.trim().is_empty() {
+        return Err(c.fail(k("name"), "a main rotor needs a non-empty name"));
+    }
+    c.blades(&k("blades"), r.blades)?;
+    c.positive(&k("radius"), r.radius)?;
+    c.positive(&k("omega"), r.omega)?;
+    c.positive(&k("chord"), r.chord)?;
+    if let Some(chord_tip) = r.chord_tip {
+        c.positive(&k("chord_tip"), chord_tip)?;
+    }
+    c.finite(&k("twist"), r.twist)?;
+    c.positive(&k("lift_slope"), r.lift_slope)?;
+    c.positive(&k("cl_max"), r.cl_max)?;
+    c.non_negative(&k("drag_d0"), r.drag_d0)?;
+    c.non_negative(&k("drag_d1"), r.drag_d1)?;
+    c.non_negative(&k("drag_d2"), r.drag_d2)?;
+    c.positive(&k("flap_inertia"), r.flap_inertia)?;
+    c.non_negative(&k("hinge_offset"), r.hinge_offset)?;
+    if r.hinge_offset >= r.radius {
+        return Err(c.fail(
+            k("hinge_offset"),
+            format!(
+                "must be less than the radius {}, got {}",
+                r.radius, r.hinge_offset
+            ),
+        ));
+    }
+    c.non_negative(&k("flap_spring"), r.flap_spring)?;
+    c.finite(&k("root_cutout"), r.root_cutout)?;
+    if !(0.0..1.0).contains(&r.root_cutout) {
+        return Err(c.fail(
+            k("root_cutout"),
+            format!("must lie in [0, 1), got {}", r.root_cutout),
+        ));
+    }
+    if r.root_cutout * r.radius < r.hinge_offset {
+        return Err(c.fail(
+            k("root_cutout"),
+            format!(
+                "root cutout must lie outboard of the flap hinge: root_cutout*radius = {} m \
+                 < hinge_offset = {} m (root_cutout = {})",
+                r.root_cutout * r.radius,
+                r.hinge_offset,
+                r.root_cutout
+            ),
+        ));
+    }
+    c.finite(&k("tip_loss"), r.tip_loss)?;
+    if r.tip_loss <= r.root_cutout || r.tip_loss > 1.0 {
+        return Err(c.fail(
+            k("tip_loss"),
+            format!(
+                "must lie in (root_cutout, 1] = ({}, 1], got {}",
+                r.root_cutout, r.tip_loss
+            ),
+        ));
+    }
+    c.finite(&k("shaft_tilt_forward"), r.shaft_tilt_forward)?;
+    c.finite(&k("shaft_tilt_lateral"), r.shaft_tilt_lateral)?;
+    c.finite_all(&k("position"), &r.position)?;
+    if !RADIAL_STATIONS.contains(&r.radial_stations) {
+        return Err(c.fail(
+            k("radial_stations"),
+            format!(
+                "must lie in {}..={}, got {}",
+                RADIAL_STATIONS.start(),
+                RADIAL_STATIONS.end(),
+                r.radial_stations
+            ),
+        ));
+    }
+    Ok(())
+}
+
+fn validate_tail_rotor(c: &Check, p: &str, t: &TailRotorConfig) -> Result<(), ConfigError> {
+    let k = |field: &str| format!("{p}.{field}");
+    c.blades(&k("blades"), t.blades)?;
+    c.positive(&k("radius"), t.radius)?;
+    c.positive(&k("chord"), t.chord)?;
+    c.positive(&k("omega"), t.omega)?;
+    c.positive(&k("lift_slope"), t.lift_slope)?;
+    c.non_negative(&k("drag_d0"), t.drag_d0)?;
+    c.finite_all(&k("position"), &t.position)?;
+    c.finite_all(&k("thrust_axis"), &t.thrust_axis)?;
+    let length = t.thrust_axis.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if length.is_nan() || (length - 1.0).abs() > UNIT_LENGTH_TOLERANCE {
+        return Err(c.fail(
+            k("thrust_axis"),
+            format!(
+                "must have unit length (within {UNIT_LENGTH_TOLERANCE:e}), got length {length}"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+fn validate_surface(c: &Check, p: &str, s: &SurfaceConfig) -> Result<(), ConfigError> {
+    let k = |field: &str| format!("{p}.{field}");
+    c.positive(&k("area"), s.area)?;
+    c.positive(&k("lift_slope"), s.lift_slope)?;
+    c.finite(&k("incidence"), s.incidence)?;
+    c.finite_all(&k("position"), &s.position)?;
+    c.positive(&k("cl_max"), s.cl_max)
+}
+
+fn validate_fuselage(c: &Check, p: &str, f: &FuselageConfig) -> Result<(), ConfigError> {
+    let k = |field: &str| format!("{p}.{field}");
+    c.positive(&k("reference_speed"), f.reference_speed)?;
+    c.positive(&k("reference_density"), f.reference_density)?;
+    c.non_negative(&k("scale"), f.scale)?;
+    c.positive(&k("valid_angle"), f.valid_angle)?;
+    c.finite_all(&k("x_alpha"), &f.x_alpha)?;
+    c.finite_all(&k("z_alpha"), &f.z_alpha)?;
+    c.finite_all(&k("m_alpha"), &f.m_alpha)?;
+    c.finite_all(&k("y_beta"), &f.y_beta)?;
+    c.finite_all(&k("n_beta"), &f.n_beta)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn map(key: &str) -> Segment {
+        Segment::Map {
+            key: key.to_string(),
+        }
+    }
+
+    #[test]
+    fn key_path_uses_brackets_for_indices() {
+        let path = [map("main_rotor"), Segment::Seq { index: 0 }, map("radius")];
+        assert_eq!(key_from_segments(&path), "main_rotor[0].radius");
+        let path = [map("fuselage"), map("x_alpha"), Segment::Seq { index: 3 }];
+        assert_eq!(key_from_segments(&path), "fuselage.x_alpha[3]");
+        let path = [map("main_rotor"), Segment::Seq { index: 12 }];
+        assert_eq!(key_from_segments(&path), "main_rotor[12]");
+        assert_eq!(key_from_segments(&[map("name")]), "name");
+        assert_eq!(key_from_segments(&[]), "");
+    }
+
+    #[test]
+    fn key_path_quotes_keys_that_are_not_bare() {
+        let path = [map("mass"), map("a b")];
+        assert_eq!(key_from_segments(&path), "mass.\"a b\"");
+        assert_eq!(join_key("", ""), "\"\"");
+    }
+
+    #[test]
+    fn missing_field_joins_the_parent_path() {
+        assert_eq!(missing_field("missing field `radius`"), Some("radius"));
+        assert_eq!(missing_field("invalid type: string"), None);
+        assert_eq!(join_key("main_rotor[0]", "radius"), "main_rotor[0].radius");
+        assert_eq!(join_key("", "mass"), "mass");
+    }
+
+    #[test]
+    fn path_from_deserializer_is_converted() {
+        let text = builtin("bo105")
+            .unwrap()
+            .replace("radius = 4.91", "radius = \"big\"");
+        let err = from_toml_str(&text, "t.toml").unwrap_err();
+        assert_eq!(err.key, "main_rotor[0].radius");
+    }
+
+    #[test]
+    fn line_numbers_count_from_one() {
+        let text = "a = 1\nb = 2\n\nc = 3";
+        assert_eq!(line_of(text, 0), 1);
+        assert_eq!(line_of(text, 4), 1);
+        assert_eq!(line_of(text, 5), 1); // the newline itself ends line 1
+        assert_eq!(line_of(text, 6), 2);
+        assert_eq!(line_of(text, 12), 3);
+        assert_eq!(line_of(text, 13), 4);
+        assert_eq!(line_of(text, 1000), 4); // clamped to the end
+        assert_eq!(line_of("", 0), 1);
+    }
+
+    #[test]
+    fn syntax_error_line_matches_the_text() {
+        let text = builtin("bo105")
+            .unwrap()
+            .replace("omega = 44.4", "omega = = 44.4");
+        let line = text
+            .lines()
+            .position(|l| l.starts_with("omega = ="))
+            .unwrap()
+            + 1;
+        let err = from_toml_str(&text, "t.toml").unwrap_err();
+        assert!(err.problem.ends_with(&format!("(line {line})")), "{err}");
+        assert!(!err.problem.contains('\n'), "{err:?}");
+    }
+
+    #[test]
+    fn one_line_joins_lines() {
+        assert_eq!(
+            one_line("invalid key\nexpected `=`\n"),
+            "invalid key; expected `=`"
+        );
+        assert_eq!(one_line("plain"), "plain");
+    }
+
+    #[test]
+    fn builtin_table_matches_the_name_list() {
+        let names: Vec<&str> = BUILTIN_TEXTS.iter().map(|(name, _)| *name).collect();
+        assert_eq!(names, BUILTIN_AIRCRAFT);
+        for name in BUILTIN_AIRCRAFT {
+            let config = from_toml_str(builtin(name).unwrap(), name).unwrap();
+            assert_eq!(config.name, *name);
+        }
+    }
+}

@@ -1,3 +1,11 @@
 //! The physics: plain Rust, no FFI. Everything here is a pure function of its inputs.
 
+pub mod airframe;
+pub mod atmosphere;
+pub mod body;
 pub mod config;
+pub mod frames;
+pub mod integrator;
+pub mod model;
+pub mod rotor;
+pub mod tail_rotor;

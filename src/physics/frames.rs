@@ -1,0 +1,73 @@
+//! Reference frames and rotations. Body axes: x forward, y right, z down. Earth: NED.
+
+use nalgebra::{Matrix3, Vector3};
+
+pub type Vec3 = Vector3<f64>;
+pub type Mat3 = Matrix3<f64>;
+
+/// Direction cosine matrix from body to earth (NED) axes for 3-2-1 Euler angles
+/// (psi about z, then theta about y, then phi about x): v_earth = C * v_body.
+pub fn body_to_earth(phi: f64, theta: f64, psi: f64) -> Mat3 {
+    let (sf, cf) = phi.sin_cos();
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = psi.sin_cos();
+    Mat3::new(
+        ct * cp,
+        sf * st * cp - cf * sp,
+        cf * st * cp + sf * sp,
+        ct * sp,
+        sf * st * sp + cf * cp,
+        cf * st * sp - sf * cp,
+        -st,
+        sf * ct,
+        cf * ct,
+    )
+}
+
+/// Rotation about body y by angle `a` applied to a frame: columns are the rotated frame's
+/// axes in the original frame (a > 0 turns x towards -z, i.e. nose up).
+pub fn rot_y(a: f64) -> Mat3 {
+    let (s, c) = a.sin_cos();
+    Mat3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+}
+
+/// Rotation about x by angle `a` (a > 0 turns y towards +z).
+pub fn rot_x(a: f64) -> Mat3 {
+    let (s, c) = a.sin_cos();
+    Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
+}
+
+/// Wrap an angle into (-pi, pi].
+pub fn wrap_pi(a: f64) -> f64 {
+    let two_pi = std::f64::consts::TAU;
+    let mut w = a % two_pi;
+    if w > std::f64::consts::PI {
+        w -= two_pi;
+    } else if w <= -std::f64::consts::PI {
+        w += two_pi;
+    }
+    w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dcm_is_orthonormal_and_pitch_up_raises_nose() {
+        let c = body_to_earth(0.1, 0.2, 0.3);
+        assert!((c * c.transpose() - Mat3::identity()).norm() < 1e-14);
+        // Nose-up pitch: body x axis points up (negative NED z).
+        let nose = body_to_earth(0.0, 0.3, 0.0) * Vec3::x();
+        assert!(nose.z < 0.0);
+        // Right roll: body y axis points down.
+        let wing = body_to_earth(0.3, 0.0, 0.0) * Vec3::y();
+        assert!(wing.z > 0.0);
+    }
+
+    #[test]
+    fn wrap() {
+        assert!((wrap_pi(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
+        assert!((wrap_pi(-0.5) + 0.5).abs() < 1e-15);
+    }
+}

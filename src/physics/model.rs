@@ -1,0 +1,436 @@
+//! The nonlinear model x_dot = f(x, u), y = g(x, u) (DESIGN.md 3).
+//!
+//! # State layout
+//! Body (12): `u v w` (body velocity, m/s), `p q r` (body rates, rad/s), `phi theta psi`
+//! (Euler angles 3-2-1, rad), `x_N y_E z_D` (NED position, m). Then, for each main rotor in
+//! configuration order: N multi-blade flap angles `b` (rad, order of
+//! [`mbc::coordinate_names`]), N flap rates `b_dot` (rad/s), Pitt-Peters inflow
+//! `lambda0 lambda1s lambda1c`, and the rotor azimuth `psi_r` (rad, integrated as Omega; used
+//! only by real blades, kept in both modes so N_V can be switched mid-run). The tail rotor is
+//! quasi-steady. [`Model::state_names`] gives the names.
+//!
+//! f is pure: it depends only on (x, u) and the model's fixed configuration. In virtual-blade
+//! mode it does not depend on psi_r, so the model is time-invariant.
+
+use crate::physics::airframe::{Fuselage, Surface, SurfaceKind};
+use crate::physics::atmosphere::{isa, G0};
+use crate::physics::body::RigidBody;
+use crate::physics::config::{load_aircraft, AircraftConfig, ConfigError};
+use crate::physics::frames::Vec3;
+use crate::physics::rotor::blade::Pitch;
+use crate::physics::rotor::mbc::{coordinate_names, BladeMode, BladeModeError};
+use crate::physics::rotor::{MainRotor, RotorOutput, RotorState};
+use crate::physics::tail_rotor::{TailRotor, TailRotorOutput};
+use std::f64::consts::PI;
+
+/// Indices of the body states.
+pub mod body_index {
+    pub const U: usize = 0;
+    pub const V: usize = 1;
+    pub const W: usize = 2;
+    pub const P: usize = 3;
+    pub const Q: usize = 4;
+    pub const R: usize = 5;
+    pub const PHI: usize = 6;
+    pub const THETA: usize = 7;
+    pub const PSI: usize = 8;
+    pub const X_N: usize = 9;
+    pub const Y_E: usize = 10;
+    pub const Z_D: usize = 11;
+    pub const COUNT: usize = 12;
+    pub const NAMES: [&str; COUNT] = ["u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_N", "y_E", "z_D"];
+}
+
+/// Where one main rotor's states sit in x.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RotorSlots {
+    pub blades: usize,
+    /// First index of b (N entries).
+    pub flap: usize,
+    /// First index of b_dot (N entries).
+    pub flap_rate: usize,
+    /// First index of (lambda0, lambda1s, lambda1c).
+    pub inflow: usize,
+    /// Index of psi_r.
+    pub azimuth: usize,
+}
+
+/// Pilot controls, rad. Blade pitch theta = theta0 + theta_tw r/R + theta1s sin psi + theta1c cos psi
+/// on every main rotor (in its own azimuth convention); `theta0tr` is the tail-rotor collective.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Controls {
+    pub theta0: f64,
+    pub theta1s: f64,
+    pub theta1c: f64,
+    pub theta0tr: f64,
+}
+
+impl Controls {
+    pub const NAMES: [&'static str; 4] = ["theta0", "theta1s", "theta1c", "theta0tr"];
+
+    pub fn to_array(self) -> [f64; 4] {
+        [self.theta0, self.theta1s, self.theta1c, self.theta0tr]
+    }
+
+    pub fn from_array(a: [f64; 4]) -> Controls {
+        Controls { theta0: a[0], theta1s: a[1], theta1c: a[2], theta0tr: a[3] }
+    }
+}
+
+/// Why a model could not be built or evaluated.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelError {
+    Config(ConfigError),
+    /// N_V incompatible with a rotor's blade count.
+    BladeMode { rotor: String, error: BladeModeError },
+    /// A state or control vector of the wrong length or with a non-finite entry.
+    BadInput(String),
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ModelError::Config(e) => write!(f, "{e}"),
+            ModelError::BladeMode { rotor, error } => write!(f, "rotor '{rotor}': {error}"),
+            ModelError::BadInput(s) => write!(f, "{s}"),
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+impl From<ConfigError> for ModelError {
+    fn from(e: ConfigError) -> Self {
+        ModelError::Config(e)
+    }
+}
+
+/// Outputs of one main rotor, body axes unless stated.
+#[derive(Debug, Clone)]
+pub struct RotorSummary {
+    /// Coning and non-rotating first-harmonic flapping, rad.
+    pub beta0: f64,
+    pub beta1s: f64,
+    pub beta1c: f64,
+    /// Inflow states.
+    pub lambda: [f64; 3],
+    /// Aerodynamic thrust along the shaft, N.
+    pub thrust: f64,
+    /// Aerodynamic shaft torque, N m.
+    pub torque: f64,
+    /// W
+    pub power: f64,
+    /// Total hub force, N, and moment about the hub centre, N m.
+    pub hub_force: Vec3,
+    pub hub_moment: Vec3,
+}
+
+/// y = g(x, u), DESIGN.md 3.6.
+#[derive(Debug, Clone)]
+pub struct Outputs {
+    /// Body velocity (u, v, w), m/s; rates (p, q, r), rad/s; Euler angles, rad; NED position, m.
+    pub velocity: Vec3,
+    pub rates: Vec3,
+    pub euler: Vec3,
+    pub position: Vec3,
+    /// Altitude -z_D, m.
+    pub altitude: f64,
+    /// True airspeed, m/s; incidence atan2(w, u), sideslip asin(v / V), flight path angle, rad.
+    pub airspeed: f64,
+    pub alpha: f64,
+    pub beta: f64,
+    pub gamma: f64,
+    /// Specific force at the CG (what an accelerometer reads), body axes, m/s^2.
+    pub specific_force: Vec3,
+    /// Per main rotor.
+    pub rotors: Vec<RotorSummary>,
+    /// Sum of main-rotor thrust, N.
+    pub thrust: f64,
+    /// Sum of main-rotor torque, N m.
+    pub torque: f64,
+    /// Main rotors plus tail rotor, W.
+    pub power: f64,
+    /// Sum over main rotors of hub force, N, and hub moment (each about its own hub), N m.
+    pub hub_force: Vec3,
+    pub hub_moment: Vec3,
+    /// Tail-rotor thrust, N.
+    pub tail_thrust: f64,
+    pub controls: Controls,
+}
+
+/// Force and moment contributions about the CG, body axes.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Loads {
+    pub force: Vec3,
+    pub moment: Vec3,
+}
+
+/// Everything f and g need, computed once.
+#[derive(Debug, Clone)]
+pub struct Evaluation {
+    pub x_dot: Vec<f64>,
+    pub rotors: Vec<RotorOutput>,
+    pub tail: Option<TailRotorOutput>,
+    /// Per component about the CG: main rotors (summed), tail rotor, fuselage, stabilizers.
+    pub main_rotor_loads: Loads,
+    pub tail_rotor_loads: Loads,
+    pub fuselage_loads: Loads,
+    pub surface_loads: Loads,
+    /// Total non-gravitational force and moment about the CG.
+    pub total: Loads,
+}
+
+/// The aircraft model.
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub config: AircraftConfig,
+    pub mode: BladeMode,
+    pub rotors: Vec<MainRotor>,
+    pub tail_rotor: Option<TailRotor>,
+    pub fuselage: Fuselage,
+    pub surfaces: Vec<Surface>,
+    pub body: RigidBody,
+    pub slots: Vec<RotorSlots>,
+    n_states: usize,
+    /// Gravity, m/s^2.
+    pub gravity: f64,
+}
+
+impl Model {
+    /// Build a model from a validated configuration.
+    pub fn new(config: &AircraftConfig, mode: BladeMode) -> Result<Model, ModelError> {
+        let mut rotors = Vec::new();
+        let mut slots = Vec::new();
+        let mut next = body_index::COUNT;
+        for rc in &config.main_rotor {
+            let rotor = MainRotor::new(rc, mode).map_err(|error| ModelError::BladeMode { rotor: rc.name.clone(), error })?;
+            let n = rc.blades;
+            slots.push(RotorSlots { blades: n, flap: next, flap_rate: next + n, inflow: next + 2 * n, azimuth: next + 2 * n + 3 });
+            next += 2 * n + 4;
+            rotors.push(rotor);
+        }
+        let mut surfaces = Vec::new();
+        if let Some(s) = &config.horizontal_stabilizer {
+            surfaces.push(Surface::new(s, SurfaceKind::Horizontal));
+        }
+        if let Some(s) = &config.vertical_stabilizer {
+            surfaces.push(Surface::new(s, SurfaceKind::Vertical));
+        }
+        let m = &config.mass;
+        Ok(Model {
+            config: config.clone(),
+            mode,
+            rotors,
+            tail_rotor: config.tail_rotor.as_ref().map(TailRotor::new),
+            fuselage: Fuselage::new(&config.fuselage),
+            surfaces,
+            body: RigidBody::new(m.mass, m.ixx, m.iyy, m.izz, m.ixz),
+            slots,
+            n_states: next,
+            gravity: G0,
+        })
+    }
+
+    /// Build from a built-in aircraft name or a config file path, with N_V (0 = real blades).
+    pub fn load(aircraft: &str, n_v: usize) -> Result<Model, ModelError> {
+        let cfg = load_aircraft(aircraft)?;
+        Model::new(&cfg, BladeMode::from_n_v(n_v))
+    }
+
+    /// Switch between real and virtual blades; the state vector keeps its layout.
+    pub fn set_mode(&mut self, mode: BladeMode) -> Result<(), ModelError> {
+        let rebuilt = Model::new(&self.config, mode)?;
+        let aero: Vec<bool> = self.rotors.iter().map(|r| r.blade.aerodynamics).collect();
+        *self = rebuilt;
+        for (r, on) in self.rotors.iter_mut().zip(aero) {
+            r.set_aerodynamics(on);
+        }
+        Ok(())
+    }
+
+    pub fn n_states(&self) -> usize {
+        self.n_states
+    }
+
+    /// Names of the states, in order (rotor states prefixed by the rotor name, e.g. `main.beta1c`).
+    pub fn state_names(&self) -> Vec<String> {
+        let mut names: Vec<String> = body_index::NAMES.iter().map(|s| s.to_string()).collect();
+        for r in &self.rotors {
+            let coords = coordinate_names(r.blades);
+            names.extend(coords.iter().map(|c| format!("{}.{c}", r.name)));
+            names.extend(coords.iter().map(|c| format!("{}.{c}_dot", r.name)));
+            for s in ["lambda0", "lambda1s", "lambda1c", "psi_r"] {
+                names.push(format!("{}.{s}", r.name));
+            }
+        }
+        names
+    }
+
+    /// A start state: body velocity `velocity` (m/s, body axes), level attitude, altitude `h` (m),
+    /// rotors unflapped, inflow at the momentum-theory value for thrust = weight.
+    pub fn initial_state(&self, velocity: Vec3, h: f64) -> Vec<f64> {
+        let mut x = vec![0.0; self.n_states];
+        x[body_index::U] = velocity.x;
+        x[body_index::V] = velocity.y;
+        x[body_index::W] = velocity.z;
+        x[body_index::Z_D] = -h;
+        let rho = isa(h).density;
+        let weight_share = self.body.mass * self.gravity / self.rotors.len() as f64;
+        for (r, s) in self.rotors.iter().zip(&self.slots) {
+            let omega_r = r.omega * r.radius;
+            let ct = weight_share / (rho * PI * r.radius * r.radius * omega_r * omega_r);
+            let mu = velocity.norm() / omega_r;
+            // Uniform momentum inflow lambda = C_T / (2 sqrt(mu^2 + lambda^2)), by fixed point.
+            let mut lam = (0.5 * ct).sqrt();
+            for _ in 0..50 {
+                lam = ct / (2.0 * (mu * mu + lam * lam).sqrt());
+            }
+            x[s.inflow] = lam;
+        }
+        x
+    }
+
+    /// Check a state and control for length and finiteness; names the first bad entry.
+    pub fn check_inputs(&self, x: &[f64], u: &Controls) -> Result<(), ModelError> {
+        if x.len() != self.n_states {
+            return Err(ModelError::BadInput(format!("state vector has {} entries, the model has {} states", x.len(), self.n_states)));
+        }
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(ModelError::BadInput(format!("state '{}' is not finite ({})", self.state_names()[i], x[i])));
+        }
+        for (name, v) in Controls::NAMES.iter().zip(u.to_array()) {
+            if !v.is_finite() {
+                return Err(ModelError::BadInput(format!("control '{name}' is not finite ({v})")));
+            }
+        }
+        Ok(())
+    }
+
+    /// f(x, u): the state derivative.
+    pub fn derivatives(&self, x: &[f64], u: &Controls) -> Vec<f64> {
+        self.evaluate(x, u).x_dot
+    }
+
+    /// f and all intermediate loads in one pass.
+    pub fn evaluate(&self, x: &[f64], u: &Controls) -> Evaluation {
+        use body_index::*;
+        let v = Vec3::new(x[U], x[V], x[W]);
+        let omega = Vec3::new(x[P], x[Q], x[R]);
+        let euler = Vec3::new(x[PHI], x[THETA], x[PSI]);
+        let altitude = -x[Z_D];
+        let rho = isa(altitude).density;
+        let mut x_dot = vec![0.0; self.n_states];
+
+        let pitch = Pitch { theta0: u.theta0, theta1s: u.theta1s, theta1c: u.theta1c };
+        let mut main = Loads::default();
+        let mut rotor_outputs = Vec::with_capacity(self.rotors.len());
+        for (rotor, s) in self.rotors.iter().zip(&self.slots) {
+            let n = s.blades;
+            let state = RotorState {
+                flap: &x[s.flap..s.flap + n],
+                flap_rate: &x[s.flap_rate..s.flap_rate + n],
+                inflow: [x[s.inflow], x[s.inflow + 1], x[s.inflow + 2]],
+                azimuth: x[s.azimuth],
+            };
+            let hub_velocity = v + omega.cross(&rotor.position);
+            let out = rotor.evaluate(&state, hub_velocity, omega, rho, &pitch);
+            x_dot[s.flap..s.flap + n].copy_from_slice(state.flap_rate);
+            x_dot[s.flap_rate..s.flap_rate + n].copy_from_slice(&out.flap_accel);
+            x_dot[s.inflow..s.inflow + 3].copy_from_slice(&out.inflow_rate);
+            x_dot[s.azimuth] = rotor.omega;
+            main.force += out.hub_force;
+            main.moment += out.hub_moment + rotor.position.cross(&out.hub_force);
+            rotor_outputs.push(out);
+        }
+
+        let mut tail_loads = Loads::default();
+        let tail = self.tail_rotor.as_ref().map(|tr| {
+            let out = tr.evaluate(u.theta0tr, v + omega.cross(&tr.position), rho);
+            tail_loads.force = out.force;
+            tail_loads.moment = tr.position.cross(&out.force);
+            out
+        });
+
+        let (ff, fm) = self.fuselage.loads(v, rho);
+        let fuselage_loads = Loads { force: ff, moment: fm };
+        let mut surface_loads = Loads::default();
+        for srf in &self.surfaces {
+            let (f, m) = srf.loads(v, omega, rho);
+            surface_loads.force += f;
+            surface_loads.moment += m;
+        }
+
+        let total = Loads {
+            force: main.force + tail_loads.force + fuselage_loads.force + surface_loads.force,
+            moment: main.moment + tail_loads.moment + fuselage_loads.moment + surface_loads.moment,
+        };
+        let rates = self.body.rates(v, omega, euler, total.force, total.moment, self.gravity);
+        x_dot[U..=W].copy_from_slice(rates.velocity_dot.as_slice());
+        x_dot[P..=R].copy_from_slice(rates.omega_dot.as_slice());
+        x_dot[PHI..=PSI].copy_from_slice(rates.euler_dot.as_slice());
+        x_dot[X_N..=Z_D].copy_from_slice(rates.position_dot.as_slice());
+
+        Evaluation {
+            x_dot,
+            rotors: rotor_outputs,
+            tail,
+            main_rotor_loads: main,
+            tail_rotor_loads: tail_loads,
+            fuselage_loads,
+            surface_loads,
+            total,
+        }
+    }
+
+    /// g(x, u): the outputs.
+    pub fn outputs(&self, x: &[f64], u: &Controls) -> Outputs {
+        self.outputs_from(x, u, &self.evaluate(x, u))
+    }
+
+    /// g(x, u) from an evaluation already made at (x, u).
+    pub fn outputs_from(&self, x: &[f64], u: &Controls, ev: &Evaluation) -> Outputs {
+        use body_index::*;
+        let velocity = Vec3::new(x[U], x[V], x[W]);
+        let airspeed = velocity.norm();
+        let ned_rate = Vec3::new(ev.x_dot[X_N], ev.x_dot[Y_E], ev.x_dot[Z_D]);
+        let ground = (ned_rate.x * ned_rate.x + ned_rate.y * ned_rate.y).sqrt();
+        let rotors: Vec<RotorSummary> = self
+            .rotors
+            .iter()
+            .zip(&self.slots)
+            .zip(&ev.rotors)
+            .map(|((_, s), o)| RotorSummary {
+                beta0: o.beta0,
+                beta1s: o.beta1s,
+                beta1c: o.beta1c,
+                lambda: [x[s.inflow], x[s.inflow + 1], x[s.inflow + 2]],
+                thrust: o.thrust,
+                torque: o.torque,
+                power: o.power,
+                hub_force: o.hub_force,
+                hub_moment: o.hub_moment,
+            })
+            .collect();
+        let tail_power = ev.tail.map(|t| t.power).unwrap_or(0.0);
+        Outputs {
+            velocity,
+            rates: Vec3::new(x[P], x[Q], x[R]),
+            euler: Vec3::new(x[PHI], x[THETA], x[PSI]),
+            position: Vec3::new(x[X_N], x[Y_E], x[Z_D]),
+            altitude: -x[Z_D],
+            airspeed,
+            alpha: velocity.z.atan2(velocity.x),
+            beta: if airspeed > 0.0 { (velocity.y / airspeed).asin() } else { 0.0 },
+            gamma: (-ned_rate.z).atan2(ground),
+            specific_force: ev.total.force / self.body.mass,
+            thrust: rotors.iter().map(|r| r.thrust).sum(),
+            torque: rotors.iter().map(|r| r.torque).sum(),
+            power: rotors.iter().map(|r| r.power).sum::<f64>() + tail_power,
+            hub_force: rotors.iter().map(|r| r.hub_force).sum(),
+            hub_moment: rotors.iter().map(|r| r.hub_moment).sum(),
+            tail_thrust: ev.tail.map(|t| t.thrust).unwrap_or(0.0),
+            rotors,
+            controls: *u,
+        }
+    }
+}

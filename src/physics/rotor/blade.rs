@@ -1,0 +1,279 @@
+//! One rigid flapping blade: blade-element aerodynamics, flap dynamics and the loads the
+//! blade transmits to the hub (DESIGN.md 3.2).
+//!
+//! Frame: local hub axes of the rotor (z_h along the shaft, down; x_h forward; rotation
+//! counterclockwise seen from above, so the rotor angular velocity is (0, 0, -Omega)).
+//! The hub frame is fixed to the body and turns with the body rate `omega`.
+//! Blade span unit vector e_r = (-cos psi cos beta, sin psi cos beta, -sin beta); beta > 0 tip up.
+//!
+//! Neglected (documented): hub linear acceleration, body angular acceleration and blade
+//! weight in the flap equation and in the inertial hub loads; radial (yawed-flow) velocity in the
+//! section aerodynamics.
+
+use crate::physics::frames::Vec3;
+
+/// A radial integration station (Gauss-Legendre point).
+#[derive(Debug, Clone, Copy)]
+pub struct Station {
+    /// Distance from the shaft, m.
+    pub r: f64,
+    /// Quadrature weight, m.
+    pub weight: f64,
+    /// Chord, m.
+    pub chord: f64,
+    /// Built-in twist theta_tw r/R, rad.
+    pub twist: f64,
+    /// False outboard of the tip-loss radius B R: drag only.
+    pub lifting: bool,
+}
+
+/// Blade data needed by the element loop; derived from the rotor configuration.
+#[derive(Debug, Clone)]
+pub struct BladeProperties {
+    pub stations: Vec<Station>,
+    /// Tip radius R, m.
+    pub radius: f64,
+    /// Flap hinge offset e, m.
+    pub hinge_offset: f64,
+    /// Rotor speed Omega, rad/s.
+    pub omega: f64,
+    /// Blade mass outboard of the hinge, kg (uniform, chosen to match the flap inertia).
+    pub mass: f64,
+    /// First mass moment about the hinge S_beta, kg m.
+    pub first_moment: f64,
+    /// Flap inertia about the hinge I_beta, kg m^2.
+    pub flap_inertia: f64,
+    /// Flap spring K_beta, N m/rad.
+    pub flap_spring: f64,
+    pub lift_slope: f64,
+    pub cl_max: f64,
+    pub drag: [f64; 3],
+    /// Switch for tests of the structural dynamics alone.
+    pub aerodynamics: bool,
+}
+
+/// Hub motion relative to the air, in local hub axes.
+#[derive(Debug, Clone, Copy)]
+pub struct HubMotion {
+    /// Velocity of the hub centre relative to the air, m/s.
+    pub velocity: Vec3,
+    /// Angular velocity of the hub frame (the body rate), rad/s.
+    pub omega: Vec3,
+    /// Air density, kg/m^3.
+    pub density: f64,
+}
+
+/// Induced inflow, positive down through the disc, as fractions of Omega R:
+/// v_i = Omega R (lambda0 + lambda1s r/R sin psi + lambda1c r/R cos psi).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Inflow {
+    pub lambda0: f64,
+    pub lambda1s: f64,
+    pub lambda1c: f64,
+}
+
+/// Swashplate controls in the rotor's own azimuth convention, rad:
+/// theta = theta0 + theta_tw r/R + theta1s sin psi + theta1c cos psi.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Pitch {
+    pub theta0: f64,
+    pub theta1s: f64,
+    pub theta1c: f64,
+}
+
+/// What one blade at one azimuth produces, local hub axes.
+#[derive(Debug, Clone, Copy)]
+pub struct BladeLoads {
+    /// Flap acceleration, rad/s^2.
+    pub beta_ddot: f64,
+    /// Force the blade exerts on the hub (aerodynamic minus inertial), N.
+    pub force: Vec3,
+    /// Moment the blade exerts on the hub, about the hub centre, N m.
+    pub moment: Vec3,
+    /// Aerodynamic force on the blade, N.
+    pub aero_force: Vec3,
+    /// Aerodynamic moment about the hub centre, N m (its z component is the drag torque).
+    pub aero_moment: Vec3,
+}
+
+/// Section lift and drag coefficients at angle of attack `alpha` (rad, any value).
+/// In reverse flow (|alpha| > 90 deg) the section works with its trailing edge first:
+/// the effective angle is alpha -+ pi. Lift is linear up to |C_l| = C_lmax.
+#[inline]
+pub fn section_coefficients(p: &BladeProperties, alpha: f64) -> (f64, f64) {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let a = crate::physics::frames::wrap_pi(alpha);
+    let a_eff = if a > FRAC_PI_2 {
+        a - PI
+    } else if a < -FRAC_PI_2 {
+        a + PI
+    } else {
+        a
+    };
+    let cl = (p.lift_slope * a_eff).clamp(-p.cl_max, p.cl_max);
+    let cd = p.drag[0] + p.drag[1] * a_eff.abs() + p.drag[2] * a_eff * a_eff;
+    (cl, cd)
+}
+
+/// Loads of one blade at azimuth `psi` (rad) with flap angle `beta` (rad) and flap rate
+/// `beta_dot` (rad/s), including its flap acceleration from the hinge moment balance
+///   I_beta beta_ddot = M_aero - S_beta a_h . e_beta - I_beta a_r0 . e_beta - K_beta beta,
+/// where the element acceleration a(s) = a_h + s (a_r0 + beta_ddot e_beta) includes
+/// centrifugal, Coriolis and gyroscopic (body-rate) terms exactly.
+pub fn blade_loads(
+    p: &BladeProperties,
+    hub: &HubMotion,
+    inflow: &Inflow,
+    pitch: &Pitch,
+    psi: f64,
+    beta: f64,
+    beta_dot: f64,
+) -> BladeLoads {
+    let (sp, cp) = psi.sin_cos();
+    let (sb, cb) = beta.sin_cos();
+    let om = p.omega;
+    let w = hub.omega;
+    let e = p.hinge_offset;
+
+    // Span direction and its derivatives with respect to psi and beta.
+    let e_r = Vec3::new(-cp * cb, sp * cb, -sb);
+    let e_psi = Vec3::new(sp * cb, cp * cb, 0.0);
+    let e_beta = Vec3::new(cp * sb, -sp * sb, -cb);
+    let e_psipsi = Vec3::new(cp * cb, -sp * cb, 0.0);
+    let e_psibeta = Vec3::new(-sp * sb, -cp * sb, 0.0);
+    let e_betabeta = -e_r;
+    // Hinge position and its derivatives.
+    let h = Vec3::new(-cp, sp, 0.0) * e;
+    let h_psi = Vec3::new(sp, cp, 0.0) * e;
+    let h_psipsi = Vec3::new(cp, -sp, 0.0) * e;
+
+    // Velocities in the hub frame: p_dot = Omega p_psi + beta_dot p_beta.
+    let h_dot = h_psi * om;
+    let e_r_dot = e_psi * om + e_beta * beta_dot;
+    // Inertial accelerations (hub frame turning at omega), split as a_h + s a_r.
+    let a_h = h_psipsi * (om * om) + w.cross(&h_dot) * 2.0 + w.cross(&w.cross(&h));
+    let a_r0 = e_psipsi * (om * om)
+        + e_psibeta * (2.0 * om * beta_dot)
+        + e_betabeta * (beta_dot * beta_dot)
+        + w.cross(&e_r_dot) * 2.0
+        + w.cross(&w.cross(&e_r));
+
+    // Blade-element aerodynamics.
+    let t_hat = Vec3::new(sp, cp, 0.0); // direction of blade motion
+    let n_hat = e_beta; // blade normal, "up"
+    let mut aero_force = Vec3::zeros();
+    let mut aero_moment = Vec3::zeros();
+    let mut flap_moment_aero = 0.0;
+    if p.aerodynamics {
+        let omega_r = om * p.radius;
+        let v_hinge = hub.velocity + w.cross(&h) + h_dot;
+        let v_span = w.cross(&e_r) + e_r_dot;
+        let cyclic = pitch.theta0 + pitch.theta1s * sp + pitch.theta1c * cp;
+        for st in &p.stations {
+            let s = st.r - e;
+            let pos = h + e_r * s;
+            let x = st.r / p.radius;
+            let v_i = omega_r * (inflow.lambda0 + x * (inflow.lambda1s * sp + inflow.lambda1c * cp));
+            // Air velocity relative to the element.
+            let air = Vec3::new(0.0, 0.0, v_i) - v_hinge - v_span * s;
+            let u_t = -air.dot(&t_hat);
+            let u_p = -air.dot(&n_hat);
+            let theta = cyclic + st.twist;
+            let alpha = theta - u_p.atan2(u_t);
+            let (cl, cd) = section_coefficients(p, alpha);
+            let cl = if st.lifting { cl } else { 0.0 };
+            let u = (u_t * u_t + u_p * u_p).sqrt();
+            let q = 0.5 * hub.density * u * st.chord * st.weight;
+            let df = (n_hat * u_t - t_hat * u_p) * (q * cl) - (t_hat * u_t + n_hat * u_p) * (q * cd);
+            aero_force += df;
+            aero_moment += pos.cross(&df);
+            flap_moment_aero += s * df.dot(&e_beta);
+        }
+    }
+
+    let i_b = p.flap_inertia;
+    let s_b = p.first_moment;
+    let beta_ddot = (flap_moment_aero - s_b * a_h.dot(&e_beta) - i_b * a_r0.dot(&e_beta) - p.flap_spring * beta) / i_b;
+
+    // Loads transmitted to the hub: sum of (dF_aero - dm a), and their moments about the hub.
+    let a_r = a_r0 + e_beta * beta_ddot;
+    let inertial_force = a_h * p.mass + a_r * s_b;
+    let inertial_moment = h.cross(&a_h) * p.mass + (h.cross(&a_r) + e_r.cross(&a_h)) * s_b + e_r.cross(&a_r) * i_b;
+    BladeLoads {
+        beta_ddot,
+        force: aero_force - inertial_force,
+        moment: aero_moment - inertial_moment,
+        aero_force,
+        aero_moment,
+    }
+}
+
+/// Gauss-Legendre nodes and weights on [-1, 1] (Newton iteration on P_n; exact to round-off).
+pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0, x);
+            for k in 2..=n {
+                let kf = k as f64;
+                let p2 = ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf;
+                p0 = p1;
+                p1 = p2;
+            }
+            let pn = if n == 0 { 1.0 } else if n == 1 { x } else { p1 };
+            let pn1 = if n == 1 { 1.0 } else { p0 };
+            dp = n as f64 * (x * pn - pn1) / (x * x - 1.0);
+            let dx = pn / dp;
+            x -= dx;
+            if dx.abs() < 1e-16 {
+                break;
+            }
+        }
+        out.push((x, 2.0 / ((1.0 - x * x) * dp * dp)));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gauss_legendre_integrates_polynomials_exactly() {
+        for n in 2..=12 {
+            let pts = gauss_legendre(n);
+            let sum_w: f64 = pts.iter().map(|p| p.1).sum();
+            assert!((sum_w - 2.0).abs() < 1e-13, "n={n}");
+            // x^(2n-2) integrates to 2/(2n-1).
+            let k = 2 * n - 2;
+            let integral: f64 = pts.iter().map(|(x, w)| w * x.powi(k as i32)).sum();
+            assert!((integral - 2.0 / (k as f64 + 1.0)).abs() < 1e-12, "n={n}");
+        }
+    }
+
+    #[test]
+    fn section_coefficients_stall_and_reverse_flow() {
+        let p = BladeProperties {
+            stations: vec![],
+            radius: 1.0,
+            hinge_offset: 0.0,
+            omega: 1.0,
+            mass: 1.0,
+            first_moment: 1.0,
+            flap_inertia: 1.0,
+            flap_spring: 0.0,
+            lift_slope: 6.0,
+            cl_max: 1.5,
+            drag: [0.01, 0.0, 0.0],
+            aerodynamics: true,
+        };
+        assert!((section_coefficients(&p, 0.1).0 - 0.6).abs() < 1e-15);
+        assert_eq!(section_coefficients(&p, 0.5).0, 1.5);
+        assert_eq!(section_coefficients(&p, -0.5).0, -1.5);
+        // Reverse flow: 0.1 rad past 180 deg acts like 0.1 rad with the trailing edge first.
+        let cl = section_coefficients(&p, std::f64::consts::PI + 0.1).0;
+        assert!((cl - 0.6).abs() < 1e-12);
+    }
+}

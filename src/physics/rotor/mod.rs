@@ -1,0 +1,246 @@
+//! Main rotor with individually flapping rigid blades: geometry, the K-blade loop of
+//! DESIGN.md 3.3 (one code path for real and virtual blades) and Pitt-Peters inflow.
+//!
+//! Each rotor works in its own *local hub axes*: z_h along the shaft pointing down, x_h forward,
+//! rotation counterclockwise seen from above. A clockwise rotor is the mirror image in y: its
+//! local frame is the hub frame with y reversed, so polar vectors map with `to_local`, and axial
+//! vectors (angular velocity, moments) with `mirror * to_local`.
+
+pub mod blade;
+pub mod inflow;
+pub mod mbc;
+
+use crate::physics::config::{MainRotorConfig, Rotation};
+use crate::physics::frames::{rot_x, rot_y, Mat3, Vec3};
+use blade::{blade_loads, gauss_legendre, BladeProperties, HubMotion, Inflow, Pitch, Station};
+use inflow::{pitt_peters_rates, AeroCoefficients};
+use mbc::{BladeMode, BladeModeError, BladeSet};
+use nalgebra::DVector;
+use std::f64::consts::PI;
+
+/// A main rotor ready for evaluation.
+#[derive(Debug, Clone)]
+pub struct MainRotor {
+    pub name: String,
+    /// Number of real blades N.
+    pub blades: usize,
+    pub radius: f64,
+    pub omega: f64,
+    /// Solidity N c_mean / (pi R).
+    pub solidity: f64,
+    pub blade: BladeProperties,
+    /// Hub centre in body axes relative to the CG, m.
+    pub position: Vec3,
+    /// Body -> local hub axes (includes the y mirror of a clockwise rotor).
+    pub to_local: Mat3,
+    /// +1 counterclockwise, -1 clockwise (determinant of `to_local`).
+    pub mirror: f64,
+    /// Fixed blade set of the virtual mode (None in real mode).
+    virtual_set: Option<BladeSet>,
+}
+
+/// The rotor's slice of the state vector.
+#[derive(Debug, Clone, Copy)]
+pub struct RotorState<'a> {
+    /// Multi-blade flapping b (N), rad.
+    pub flap: &'a [f64],
+    /// Multi-blade flapping rates b_dot (N), rad/s.
+    pub flap_rate: &'a [f64],
+    /// Pitt-Peters inflow (lambda0, lambda1s, lambda1c).
+    pub inflow: [f64; 3],
+    /// Rotor azimuth psi_r of blade 1, rad.
+    pub azimuth: f64,
+}
+
+/// Everything the rotor produces at one instant.
+#[derive(Debug, Clone)]
+pub struct RotorOutput {
+    /// d(b_dot)/dt (N), rad/s^2.
+    pub flap_accel: Vec<f64>,
+    /// d(lambda)/dt, 1/s.
+    pub inflow_rate: [f64; 3],
+    /// Total force on the hub, body axes, N.
+    pub hub_force: Vec3,
+    /// Total moment on the hub about the hub centre, body axes, N m.
+    pub hub_moment: Vec3,
+    /// Aerodynamic thrust along -z_h, N.
+    pub thrust: f64,
+    /// Aerodynamic shaft torque (drag torque), N m; positive when absorbing power.
+    pub torque: f64,
+    /// Shaft power torque * Omega, W.
+    pub power: f64,
+    /// Aerodynamic coefficients that force the inflow (hub axes).
+    pub coefficients: AeroCoefficients,
+    /// Non-rotating coning and first-harmonic flapping fitted through the blades, rad.
+    pub beta0: f64,
+    pub beta1s: f64,
+    pub beta1c: f64,
+}
+
+impl MainRotor {
+    /// Build from configuration data for the given blade mode.
+    pub fn new(cfg: &MainRotorConfig, mode: BladeMode) -> Result<MainRotor, BladeModeError> {
+        let n = cfg.blades;
+        let virtual_set = match mode {
+            BladeMode::Real => None,
+            BladeMode::Virtual(n_v) => Some(BladeSet::virtual_blades(n, n_v)?),
+        };
+        let radius = cfg.radius;
+        let e = cfg.hinge_offset;
+        let root = cfg.root_cutout * radius;
+        let chord_tip = cfg.chord_tip.unwrap_or(cfg.chord);
+        let chord_at = |r: f64| cfg.chord + (chord_tip - cfg.chord) * (r - root) / (radius - root);
+        let mut stations = Vec::new();
+        let mut add = |a: f64, b: f64, count: usize, lifting: bool| {
+            for (x, w) in gauss_legendre(count) {
+                let r = 0.5 * (a + b) + 0.5 * (b - a) * x;
+                stations.push(Station { r, weight: 0.5 * (b - a) * w, chord: chord_at(r), twist: cfg.twist * r / radius, lifting });
+            }
+        };
+        let lift_tip = cfg.tip_loss * radius;
+        add(root, lift_tip, cfg.radial_stations, true);
+        if cfg.tip_loss < 1.0 {
+            // Outboard of B R the blade still has profile drag.
+            add(lift_tip, radius, (cfg.radial_stations / 4).max(2), false);
+        }
+        let span = radius - e;
+        let line_mass = 3.0 * cfg.flap_inertia / span.powi(3);
+        let blade = BladeProperties {
+            stations,
+            radius,
+            hinge_offset: e,
+            omega: cfg.omega,
+            mass: line_mass * span,
+            first_moment: 0.5 * line_mass * span * span,
+            flap_inertia: cfg.flap_inertia,
+            flap_spring: cfg.flap_spring,
+            lift_slope: cfg.lift_slope,
+            cl_max: cfg.cl_max,
+            drag: [cfg.drag_d0, cfg.drag_d1, cfg.drag_d2],
+            aerodynamics: true,
+        };
+        let hub_to_body = rot_y(-cfg.shaft_tilt_forward) * rot_x(cfg.shaft_tilt_lateral);
+        let (mirror, flip) = match cfg.rotation {
+            Rotation::Counterclockwise => (1.0, Mat3::identity()),
+            Rotation::Clockwise => (-1.0, Mat3::from_diagonal(&Vec3::new(1.0, -1.0, 1.0))),
+        };
+        let c_mean = 0.5 * (cfg.chord + chord_tip);
+        Ok(MainRotor {
+            name: cfg.name.clone(),
+            blades: n,
+            radius,
+            omega: cfg.omega,
+            solidity: n as f64 * c_mean / (PI * radius),
+            blade,
+            position: Vec3::from(cfg.position),
+            to_local: flip * hub_to_body.transpose(),
+            mirror,
+            virtual_set,
+        })
+    }
+
+    /// Flap natural frequency ratio lambda_beta = sqrt(1 + K/(I Omega^2) + e S/I) (rotating frame,
+    /// in vacuum).
+    pub fn flap_frequency_ratio(&self) -> f64 {
+        let b = &self.blade;
+        (1.0 + b.flap_spring / (b.flap_inertia * b.omega * b.omega) + b.hinge_offset * b.first_moment / b.flap_inertia).sqrt()
+    }
+
+    /// Lock number gamma = rho a c R^4 / I_beta at density `rho`.
+    pub fn lock_number(&self, rho: f64) -> f64 {
+        let c = self.blade.stations.first().map(|s| s.chord).unwrap_or(0.0);
+        rho * self.blade.lift_slope * c * self.radius.powi(4) / self.blade.flap_inertia
+    }
+
+    /// Turn the aerodynamics on or off (off: structural and inertial dynamics only).
+    pub fn set_aerodynamics(&mut self, on: bool) {
+        self.blade.aerodynamics = on;
+    }
+
+    /// The blade set of the current mode at rotor azimuth `psi_r`.
+    fn blade_set(&self, psi_r: f64) -> std::borrow::Cow<'_, BladeSet> {
+        match &self.virtual_set {
+            Some(set) => std::borrow::Cow::Borrowed(set),
+            None => std::borrow::Cow::Owned(BladeSet::real_blades(self.blades, psi_r)),
+        }
+    }
+
+    /// The blade mode this rotor was built for.
+    pub fn mode(&self) -> BladeMode {
+        match &self.virtual_set {
+            Some(set) => BladeMode::Virtual(set.azimuths.len()),
+            None => BladeMode::Real,
+        }
+    }
+
+    /// Evaluate the rotor. `hub_velocity` (m/s) and `body_rate` (rad/s) are in body axes;
+    /// the hub velocity is that of the hub centre relative to the air.
+    pub fn evaluate(&self, state: &RotorState, hub_velocity: Vec3, body_rate: Vec3, density: f64, pitch: &Pitch) -> RotorOutput {
+        let set = self.blade_set(state.azimuth);
+        let om = self.omega;
+        let b = DVector::from_column_slice(state.flap);
+        let b_dot = DVector::from_column_slice(state.flap_rate);
+        let mdot_b = &set.dm * &b * om;
+        let beta = &set.m * &b;
+        let beta_dot = &set.m * &b_dot + &mdot_b;
+
+        let hub = HubMotion { velocity: self.to_local * hub_velocity, omega: self.to_local * body_rate * self.mirror, density };
+        let inflow = Inflow { lambda0: state.inflow[0], lambda1s: state.inflow[1], lambda1c: state.inflow[2] };
+        let k_count = set.azimuths.len();
+        let mut beta_ddot = DVector::zeros(k_count);
+        let (mut force, mut moment, mut aero_force, mut aero_moment) = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+        let (mut fit_c, mut fit_s) = (0.0, 0.0);
+        for k in 0..k_count {
+            let psi = set.azimuths[k];
+            let loads = blade_loads(&self.blade, &hub, &inflow, pitch, psi, beta[k], beta_dot[k]);
+            beta_ddot[k] = loads.beta_ddot;
+            force += loads.force;
+            moment += loads.moment;
+            aero_force += loads.aero_force;
+            aero_moment += loads.aero_moment;
+            let (s, c) = psi.sin_cos();
+            fit_s += beta[k] * s;
+            fit_c += beta[k] * c;
+        }
+        let scale = set.load_scale;
+        force *= scale;
+        moment *= scale;
+        aero_force *= scale;
+        aero_moment *= scale;
+
+        // Back to multi-blade coordinates.
+        let rhs = beta_ddot - &set.dm * &b_dot * (2.0 * om) - &set.ddm * &b * (om * om);
+        let flap_accel = (&set.m_pinv * rhs).as_slice().to_vec();
+
+        let omega_r = om * self.radius;
+        let norm = density * PI * self.radius.powi(2) * omega_r * omega_r;
+        let coefficients = AeroCoefficients {
+            thrust: -aero_force.z / norm,
+            roll: aero_moment.x / (norm * self.radius),
+            pitch: aero_moment.y / (norm * self.radius),
+        };
+        let mu = hub.velocity / omega_r;
+        let inflow_rate = pitt_peters_rates(state.inflow, mu.x, mu.y, -mu.z, coefficients, om);
+
+        let to_body = self.to_local.transpose();
+        let torque = aero_moment.z;
+        let kf = k_count as f64;
+        // First-harmonic fit through the blades; with two blades only the tilt of the blade
+        // line is known, so the fit weight is 1/K instead of 2/K.
+        let weight = if k_count >= 3 { 2.0 / kf } else { 1.0 / kf };
+        let (beta1s, beta1c) = (weight * fit_s, weight * fit_c);
+        RotorOutput {
+            flap_accel,
+            inflow_rate,
+            hub_force: to_body * force,
+            hub_moment: to_body * moment * self.mirror,
+            thrust: -aero_force.z,
+            torque,
+            power: torque * om,
+            coefficients,
+            beta0: beta.mean(),
+            beta1s,
+            beta1c,
+        }
+    }
+}
