@@ -18,7 +18,10 @@ fn cubic(c: &[f64; 4], a: f64) -> f64 {
 impl Fuselage {
     pub fn new(cfg: &FuselageConfig) -> Fuselage {
         let q_ref = 0.5 * cfg.reference_density * cfg.reference_speed * cfg.reference_speed;
-        Fuselage { cfg: cfg.clone(), reference_pressure: q_ref }
+        Fuselage {
+            cfg: cfg.clone(),
+            reference_pressure: q_ref,
+        }
     }
 
     /// Force and moment for body velocity `v` (relative to the air, m/s) at density `rho`.
@@ -33,7 +36,11 @@ impl Fuselage {
         let beta = (v.y / speed2.sqrt()).asin().clamp(-lim, lim);
         let k = self.cfg.scale * 0.5 * rho * speed2 / self.reference_pressure;
         let c = &self.cfg;
-        let force = Vec3::new(cubic(&c.x_alpha, alpha), cubic(&c.y_beta, beta), cubic(&c.z_alpha, alpha)) * k;
+        let force = Vec3::new(
+            cubic(&c.x_alpha, alpha),
+            cubic(&c.y_beta, beta),
+            cubic(&c.z_alpha, alpha),
+        ) * k;
         let moment = Vec3::new(0.0, cubic(&c.m_alpha, alpha), cubic(&c.n_beta, beta)) * k;
         (force, moment)
     }
@@ -112,7 +119,14 @@ mod tests {
     use super::*;
 
     fn tailplane() -> Surface {
-        Surface { kind: SurfaceKind::Horizontal, area: 0.803, lift_slope: 3.262, incidence: 0.0698, cl_max: 1.0, position: Vec3::new(-4.56, 0.0, 0.0) }
+        Surface {
+            kind: SurfaceKind::Horizontal,
+            area: 0.803,
+            lift_slope: 3.262,
+            incidence: 0.0698,
+            cl_max: 1.0,
+            position: Vec3::new(-4.56, 0.0, 0.0),
+        }
     }
 
     #[test]
@@ -128,11 +142,24 @@ mod tests {
 
     #[test]
     fn fin_is_weathercock_stable() {
-        let fin = Surface { kind: SurfaceKind::Vertical, area: 0.805, lift_slope: 2.704, incidence: 0.08116, cl_max: 1.0, position: Vec3::new(-5.416, 0.0, -0.86) };
+        let fin = Surface {
+            kind: SurfaceKind::Vertical,
+            area: 0.805,
+            lift_slope: 2.704,
+            incidence: 0.08116,
+            cl_max: 1.0,
+            position: Vec3::new(-5.416, 0.0, -0.86),
+        };
         let (f0, n0) = fin.loads(Vec3::new(50.0, 0.0, 0.0), Vec3::zeros(), 1.225);
-        assert!(f0.y > 0.0, "incidence gives side force to starboard, unloading the tail rotor");
+        assert!(
+            f0.y > 0.0,
+            "incidence gives side force to starboard, unloading the tail rotor"
+        );
         let (_, n1) = fin.loads(Vec3::new(50.0, 3.0, 0.0), Vec3::zeros(), 1.225);
-        assert!(n1.z > n0.z, "sideslip from starboard turns the nose into the wind");
+        assert!(
+            n1.z > n0.z,
+            "sideslip from starboard turns the nose into the wind"
+        );
     }
 
     #[test]

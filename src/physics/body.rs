@@ -25,13 +25,27 @@ pub struct BodyRates {
 impl RigidBody {
     pub fn new(mass: f64, ixx: f64, iyy: f64, izz: f64, ixz: f64) -> RigidBody {
         let inertia = Mat3::new(ixx, 0.0, -ixz, 0.0, iyy, 0.0, -ixz, 0.0, izz);
-        let inertia_inv = inertia.try_inverse().expect("validated configuration: Ixx Izz > Ixz^2");
-        RigidBody { mass, inertia, inertia_inv }
+        let inertia_inv = inertia
+            .try_inverse()
+            .expect("validated configuration: Ixx Izz > Ixz^2");
+        RigidBody {
+            mass,
+            inertia,
+            inertia_inv,
+        }
     }
 
     /// Rates for body velocity `v`, body rate `omega`, Euler angles (phi, theta, psi), the
     /// external force (without gravity) and moment about the CG, all body axes; gravity `g` (m/s^2).
-    pub fn rates(&self, v: Vec3, omega: Vec3, euler: Vec3, force: Vec3, moment: Vec3, g: f64) -> BodyRates {
+    pub fn rates(
+        &self,
+        v: Vec3,
+        omega: Vec3,
+        euler: Vec3,
+        force: Vec3,
+        moment: Vec3,
+        g: f64,
+    ) -> BodyRates {
         let (phi, theta, psi) = (euler.x, euler.y, euler.z);
         let c_eb = body_to_earth(phi, theta, psi);
         let gravity_body = c_eb.transpose() * Vec3::new(0.0, 0.0, g);
@@ -44,7 +58,12 @@ impl RigidBody {
             omega.y * cf - omega.z * sf,
             (omega.y * sf + omega.z * cf) / ct,
         );
-        BodyRates { velocity_dot, omega_dot, euler_dot, position_dot: c_eb * v }
+        BodyRates {
+            velocity_dot,
+            omega_dot,
+            euler_dot,
+            position_dot: c_eb * v,
+        }
     }
 }
 
@@ -59,10 +78,24 @@ mod tests {
     #[test]
     fn free_fall_and_level_attitude() {
         let b = bo105();
-        let r = b.rates(Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), 9.81);
+        let r = b.rates(
+            Vec3::zeros(),
+            Vec3::zeros(),
+            Vec3::zeros(),
+            Vec3::zeros(),
+            Vec3::zeros(),
+            9.81,
+        );
         assert!((r.velocity_dot - Vec3::new(0.0, 0.0, 9.81)).norm() < 1e-12);
         // Nose up 30 deg: gravity has a component along -x.
-        let r = b.rates(Vec3::zeros(), Vec3::zeros(), Vec3::new(0.0, 0.5236, 0.0), Vec3::zeros(), Vec3::zeros(), 9.81);
+        let r = b.rates(
+            Vec3::zeros(),
+            Vec3::zeros(),
+            Vec3::new(0.0, 0.5236, 0.0),
+            Vec3::zeros(),
+            Vec3::zeros(),
+            9.81,
+        );
         assert!(r.velocity_dot.x < -4.8);
     }
 
@@ -74,7 +107,17 @@ mod tests {
         let e0 = w.dot(&(b.inertia * w));
         let dt = 1e-3;
         for _ in 0..5000 {
-            let f = |w: Vec3| b.rates(Vec3::zeros(), w, Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), 0.0).omega_dot;
+            let f = |w: Vec3| {
+                b.rates(
+                    Vec3::zeros(),
+                    w,
+                    Vec3::zeros(),
+                    Vec3::zeros(),
+                    Vec3::zeros(),
+                    0.0,
+                )
+                .omega_dot
+            };
             let k1 = f(w);
             let k2 = f(w + k1 * (dt / 2.0));
             let k3 = f(w + k2 * (dt / 2.0));
@@ -89,7 +132,14 @@ mod tests {
     fn euler_rates_in_level_attitude_equal_body_rates() {
         let b = bo105();
         let w = Vec3::new(0.1, 0.2, 0.3);
-        let r = b.rates(Vec3::zeros(), w, Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), 9.81);
+        let r = b.rates(
+            Vec3::zeros(),
+            w,
+            Vec3::zeros(),
+            Vec3::zeros(),
+            Vec3::zeros(),
+            9.81,
+        );
         assert!((r.euler_dot - w).norm() < 1e-15);
     }
 }

@@ -22,7 +22,9 @@ pub fn rk4_step(model: &Model, x: &[f64], u: &Controls, dt: f64) -> Vec<f64> {
         tmp[i] = x[i] + dt * k3[i];
     }
     let k4 = model.derivatives(&tmp, u);
-    (0..n).map(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])).collect()
+    (0..n)
+        .map(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+        .collect()
 }
 
 /// The step that advances the fastest main rotor by `degrees` of azimuth, s.
@@ -51,11 +53,17 @@ pub fn simulate(
     mut controls: impl FnMut(f64) -> Controls,
 ) -> Result<Trajectory, ModelError> {
     if !(dt > 0.0 && dt.is_finite()) {
-        return Err(ModelError::BadInput(format!("integration step must be positive and finite, got {dt}")));
+        return Err(ModelError::BadInput(format!(
+            "integration step must be positive and finite, got {dt}"
+        )));
     }
     model.check_inputs(x0, &controls(0.0))?;
     let steps = (duration / dt).round() as usize;
-    let mut traj = Trajectory { step: dt, times: Vec::with_capacity(steps + 1), states: Vec::with_capacity(steps + 1) };
+    let mut traj = Trajectory {
+        step: dt,
+        times: Vec::with_capacity(steps + 1),
+        states: Vec::with_capacity(steps + 1),
+    };
     traj.times.push(0.0);
     traj.states.push(x0.to_vec());
     let mut x = x0.to_vec();

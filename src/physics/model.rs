@@ -38,7 +38,9 @@ pub mod body_index {
     pub const Y_E: usize = 10;
     pub const Z_D: usize = 11;
     pub const COUNT: usize = 12;
-    pub const NAMES: [&str; COUNT] = ["u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_N", "y_E", "z_D"];
+    pub const NAMES: [&str; COUNT] = [
+        "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_N", "y_E", "z_D",
+    ];
 }
 
 /// Where one main rotor's states sit in x.
@@ -73,7 +75,12 @@ impl Controls {
     }
 
     pub fn from_array(a: [f64; 4]) -> Controls {
-        Controls { theta0: a[0], theta1s: a[1], theta1c: a[2], theta0tr: a[3] }
+        Controls {
+            theta0: a[0],
+            theta1s: a[1],
+            theta1c: a[2],
+            theta0tr: a[3],
+        }
     }
 }
 
@@ -82,7 +89,10 @@ impl Controls {
 pub enum ModelError {
     Config(ConfigError),
     /// N_V incompatible with a rotor's blade count.
-    BladeMode { rotor: String, error: BladeModeError },
+    BladeMode {
+        rotor: String,
+        error: BladeModeError,
+    },
     /// A state or control vector of the wrong length or with a non-finite entry.
     BadInput(String),
 }
@@ -203,9 +213,18 @@ impl Model {
         let mut slots = Vec::new();
         let mut next = body_index::COUNT;
         for rc in &config.main_rotor {
-            let rotor = MainRotor::new(rc, mode).map_err(|error| ModelError::BladeMode { rotor: rc.name.clone(), error })?;
+            let rotor = MainRotor::new(rc, mode).map_err(|error| ModelError::BladeMode {
+                rotor: rc.name.clone(),
+                error,
+            })?;
             let n = rc.blades;
-            slots.push(RotorSlots { blades: n, flap: next, flap_rate: next + n, inflow: next + 2 * n, azimuth: next + 2 * n + 3 });
+            slots.push(RotorSlots {
+                blades: n,
+                flap: next,
+                flap_rate: next + n,
+                inflow: next + 2 * n,
+                azimuth: next + 2 * n + 3,
+            });
             next += 2 * n + 4;
             rotors.push(rotor);
         }
@@ -293,14 +312,24 @@ impl Model {
     /// Check a state and control for length and finiteness; names the first bad entry.
     pub fn check_inputs(&self, x: &[f64], u: &Controls) -> Result<(), ModelError> {
         if x.len() != self.n_states {
-            return Err(ModelError::BadInput(format!("state vector has {} entries, the model has {} states", x.len(), self.n_states)));
+            return Err(ModelError::BadInput(format!(
+                "state vector has {} entries, the model has {} states",
+                x.len(),
+                self.n_states
+            )));
         }
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-            return Err(ModelError::BadInput(format!("state '{}' is not finite ({})", self.state_names()[i], x[i])));
+            return Err(ModelError::BadInput(format!(
+                "state '{}' is not finite ({})",
+                self.state_names()[i],
+                x[i]
+            )));
         }
         for (name, v) in Controls::NAMES.iter().zip(u.to_array()) {
             if !v.is_finite() {
-                return Err(ModelError::BadInput(format!("control '{name}' is not finite ({v})")));
+                return Err(ModelError::BadInput(format!(
+                    "control '{name}' is not finite ({v})"
+                )));
             }
         }
         Ok(())
@@ -321,7 +350,11 @@ impl Model {
         let rho = isa(altitude).density;
         let mut x_dot = vec![0.0; self.n_states];
 
-        let pitch = Pitch { theta0: u.theta0, theta1s: u.theta1s, theta1c: u.theta1c };
+        let pitch = Pitch {
+            theta0: u.theta0,
+            theta1s: u.theta1s,
+            theta1c: u.theta1c,
+        };
         let mut main = Loads::default();
         let mut rotor_outputs = Vec::with_capacity(self.rotors.len());
         for (rotor, s) in self.rotors.iter().zip(&self.slots) {
@@ -352,7 +385,10 @@ impl Model {
         });
 
         let (ff, fm) = self.fuselage.loads(v, rho);
-        let fuselage_loads = Loads { force: ff, moment: fm };
+        let fuselage_loads = Loads {
+            force: ff,
+            moment: fm,
+        };
         let mut surface_loads = Loads::default();
         for srf in &self.surfaces {
             let (f, m) = srf.loads(v, omega, rho);
@@ -364,7 +400,9 @@ impl Model {
             force: main.force + tail_loads.force + fuselage_loads.force + surface_loads.force,
             moment: main.moment + tail_loads.moment + fuselage_loads.moment + surface_loads.moment,
         };
-        let rates = self.body.rates(v, omega, euler, total.force, total.moment, self.gravity);
+        let rates = self
+            .body
+            .rates(v, omega, euler, total.force, total.moment, self.gravity);
         x_dot[U..=W].copy_from_slice(rates.velocity_dot.as_slice());
         x_dot[P..=R].copy_from_slice(rates.omega_dot.as_slice());
         x_dot[PHI..=PSI].copy_from_slice(rates.euler_dot.as_slice());
@@ -420,7 +458,11 @@ impl Model {
             altitude: -x[Z_D],
             airspeed,
             alpha: velocity.z.atan2(velocity.x),
-            beta: if airspeed > 0.0 { (velocity.y / airspeed).asin() } else { 0.0 },
+            beta: if airspeed > 0.0 {
+                (velocity.y / airspeed).asin()
+            } else {
+                0.0
+            },
             gamma: (-ned_rate.z).atan2(ground),
             specific_force: ev.total.force / self.body.mass,
             thrust: rotors.iter().map(|r| r.thrust).sum(),

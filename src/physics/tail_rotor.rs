@@ -83,7 +83,13 @@ impl TailRotor {
         let thrust = ct * rho * area * omega_r * omega_r;
         let cq = self.solidity * self.drag_d0 / 8.0 * (1.0 + 4.6 * mu * mu) + (l + mu_n) * ct;
         let torque = cq * rho * area * omega_r * omega_r * self.radius;
-        TailRotorOutput { thrust, force: self.thrust_axis * thrust, torque, power: torque * self.omega, lambda_i: l }
+        TailRotorOutput {
+            thrust,
+            force: self.thrust_axis * thrust,
+            torque,
+            power: torque * self.omega,
+            lambda_i: l,
+        }
     }
 }
 

@@ -1,1 +1,207 @@
-fn main() {}
+//! Project automation, run as `cargo xtask <command>` (alias in `.cargo/config.toml`).
+//!
+//! Commands:
+//! - `test`: the doctests (`cargo test --doc`; nextest does not run them), then every other test
+//!   of the workspace (`cargo nextest run` if installed, else `cargo test --tests`).
+//! - `bench`: the criterion benchmark `benches/model.rs`; further arguments go to criterion.
+//!
+//! Only std: this crate must build in seconds. Each step prints its command before running it;
+//! a failing step stops the run with a one-line message and a non-zero exit code.
+
+use std::env;
+use std::ffi::OsString;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode, Stdio};
+
+const USAGE: &str = "\
+usage: cargo xtask <command>
+
+commands:
+  test              run every test of the workspace (doctests, then nextest or cargo test)
+  bench [ARGS...]   run the criterion benchmark benches/model.rs (ARGS go to criterion)
+  help              print this text";
+
+/// One step of a task: a name for messages and the function that runs it.
+type Step = (&'static str, fn(&Ctx) -> Result<(), String>);
+
+/// The steps of `cargo xtask test`, in order. Later issues append steps here (e.g. the fmpy
+/// suite against the packaged FMU). The doctests run first so that the run closes on the summary
+/// of the main suite (CI reads the last runner summary; the doctests may legitimately count 0).
+const TEST_STEPS: &[Step] = &[("doctests", test_doc), ("workspace tests", test_workspace)];
+
+/// What the steps share: the cargo binary and the workspace root.
+struct Ctx {
+    cargo: OsString,
+    root: PathBuf,
+    extra_args: Vec<String>,
+}
+
+fn main() -> ExitCode {
+    let mut args = env::args().skip(1);
+    let command = args.next();
+    let extra_args: Vec<String> = args.collect();
+    let ctx = Ctx {
+        cargo: env::var_os("CARGO").unwrap_or_else(|| "cargo".into()),
+        root: workspace_root(),
+        extra_args,
+    };
+    let result = match command.as_deref() {
+        Some("test") if ctx.extra_args.is_empty() => run_steps(&ctx, TEST_STEPS),
+        Some("test") => {
+            eprintln!("xtask test takes no arguments\n\n{USAGE}");
+            return ExitCode::from(2);
+        }
+        Some("bench") => bench(&ctx),
+        Some("help" | "-h" | "--help") => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => {
+            eprintln!("xtask: unknown command `{other}`\n\n{USAGE}");
+            return ExitCode::from(2);
+        }
+        None => {
+            eprintln!("{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(msg) => {
+            eprintln!("xtask: {msg}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The workspace root: the parent of this crate's directory.
+fn workspace_root() -> PathBuf {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest.parent().unwrap_or(manifest).to_path_buf()
+}
+
+fn run_steps(ctx: &Ctx, steps: &[Step]) -> Result<(), String> {
+    for (name, step) in steps {
+        step(ctx).map_err(|e| format!("{name} failed: {e}"))?;
+    }
+    Ok(())
+}
+
+/// Prints `$ program args...`, runs it in the workspace root, and fails on a non-zero exit.
+fn run(ctx: &Ctx, program: &OsString, args: &[&str]) -> Result<(), String> {
+    let name = Path::new(program).file_name().unwrap_or(program);
+    let shown = std::iter::once(name.to_string_lossy())
+        .chain(args.iter().map(|a| (*a).into()))
+        .collect::<Vec<_>>()
+        .join(" ");
+    eprintln!("$ {shown}");
+    let status = Command::new(program)
+        .args(args)
+        .current_dir(&ctx.root)
+        .status()
+        .map_err(|e| format!("`{shown}` could not be started: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        let code = status.code().map_or_else(
+            || "killed by a signal".to_string(),
+            |c| format!("exit code {c}"),
+        );
+        Err(format!("`{shown}` failed ({code})"))
+    }
+}
+
+/// True if `cargo nextest` is installed.
+fn has_nextest(ctx: &Ctx) -> bool {
+    Command::new(&ctx.cargo)
+        .args(["nextest", "--version"])
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+fn test_workspace(ctx: &Ctx) -> Result<(), String> {
+    if has_nextest(ctx) {
+        run(
+            ctx,
+            &ctx.cargo,
+            &["nextest", "run", "--workspace", "--no-fail-fast"],
+        )
+    } else {
+        eprintln!("xtask: cargo-nextest not found, falling back to cargo test");
+        // `--tests`: unit and integration tests; the doctests have their own step.
+        run(
+            ctx,
+            &ctx.cargo,
+            &["test", "--workspace", "--tests", "--no-fail-fast"],
+        )
+    }
+}
+
+fn test_doc(ctx: &Ctx) -> Result<(), String> {
+    run(ctx, &ctx.cargo, &["test", "--workspace", "--doc"])
+}
+
+fn bench(ctx: &Ctx) -> Result<(), String> {
+    run(ctx, &ctx.cargo, &bench_args(&ctx.extra_args))
+}
+
+/// `cargo bench --bench model [-- ARGS...]`.
+fn bench_args(extra: &[String]) -> Vec<&str> {
+    let mut args = vec!["bench", "--bench", "model"];
+    if !extra.is_empty() {
+        args.push("--");
+        args.extend(extra.iter().map(String::as_str));
+    }
+    args
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ctx() -> Ctx {
+        Ctx {
+            cargo: "cargo".into(),
+            root: workspace_root(),
+            extra_args: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn workspace_root_is_the_repository_root() {
+        let root = workspace_root();
+        assert!(root.join("Cargo.toml").is_file());
+        assert!(root.join("xtask").join("Cargo.toml").is_file());
+    }
+
+    #[test]
+    fn a_failing_command_is_an_error_naming_it() {
+        let err = run(&ctx(), &"false".into(), &[]).unwrap_err();
+        assert!(
+            err.contains("`false`") && err.contains("exit code 1"),
+            "{err}"
+        );
+        assert!(run(&ctx(), &"true".into(), &[]).is_ok());
+        let err = run(&ctx(), &"/nonexistent/program".into(), &[]).unwrap_err();
+        assert!(err.contains("could not be started"), "{err}");
+    }
+
+    #[test]
+    fn bench_forwards_extra_arguments_to_criterion() {
+        assert_eq!(bench_args(&[]), ["bench", "--bench", "model"]);
+        let extra = vec!["--quick".to_string()];
+        assert_eq!(
+            bench_args(&extra),
+            ["bench", "--bench", "model", "--", "--quick"]
+        );
+    }
+
+    #[test]
+    fn test_steps_end_with_the_main_suite() {
+        assert_eq!(TEST_STEPS.first().map(|s| s.0), Some("doctests"));
+        assert_eq!(TEST_STEPS.last().map(|s| s.0), Some("workspace tests"));
+    }
+}

@@ -173,7 +173,8 @@ pub fn blade_loads(
             let s = st.r - e;
             let pos = h + e_r * s;
             let x = st.r / p.radius;
-            let v_i = omega_r * (inflow.lambda0 + x * (inflow.lambda1s * sp + inflow.lambda1c * cp));
+            let v_i =
+                omega_r * (inflow.lambda0 + x * (inflow.lambda1s * sp + inflow.lambda1c * cp));
             // Air velocity relative to the element.
             let air = Vec3::new(0.0, 0.0, v_i) - v_hinge - v_span * s;
             let u_t = -air.dot(&t_hat);
@@ -184,7 +185,8 @@ pub fn blade_loads(
             let cl = if st.lifting { cl } else { 0.0 };
             let u = (u_t * u_t + u_p * u_p).sqrt();
             let q = 0.5 * hub.density * u * st.chord * st.weight;
-            let df = (n_hat * u_t - t_hat * u_p) * (q * cl) - (t_hat * u_t + n_hat * u_p) * (q * cd);
+            let df =
+                (n_hat * u_t - t_hat * u_p) * (q * cl) - (t_hat * u_t + n_hat * u_p) * (q * cd);
             aero_force += df;
             aero_moment += pos.cross(&df);
             flap_moment_aero += s * df.dot(&e_beta);
@@ -193,12 +195,17 @@ pub fn blade_loads(
 
     let i_b = p.flap_inertia;
     let s_b = p.first_moment;
-    let beta_ddot = (flap_moment_aero - s_b * a_h.dot(&e_beta) - i_b * a_r0.dot(&e_beta) - p.flap_spring * beta) / i_b;
+    let beta_ddot = (flap_moment_aero
+        - s_b * a_h.dot(&e_beta)
+        - i_b * a_r0.dot(&e_beta)
+        - p.flap_spring * beta)
+        / i_b;
 
     // Loads transmitted to the hub: sum of (dF_aero - dm a), and their moments about the hub.
     let a_r = a_r0 + e_beta * beta_ddot;
     let inertial_force = a_h * p.mass + a_r * s_b;
-    let inertial_moment = h.cross(&a_h) * p.mass + (h.cross(&a_r) + e_r.cross(&a_h)) * s_b + e_r.cross(&a_r) * i_b;
+    let inertial_moment =
+        h.cross(&a_h) * p.mass + (h.cross(&a_r) + e_r.cross(&a_h)) * s_b + e_r.cross(&a_r) * i_b;
     BladeLoads {
         beta_ddot,
         force: aero_force - inertial_force,
@@ -222,7 +229,13 @@ pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
                 p0 = p1;
                 p1 = p2;
             }
-            let pn = if n == 0 { 1.0 } else if n == 1 { x } else { p1 };
+            let pn = if n == 0 {
+                1.0
+            } else if n == 1 {
+                x
+            } else {
+                p1
+            };
             let pn1 = if n == 1 { 1.0 } else { p0 };
             dp = n as f64 * (x * pn - pn1) / (x * x - 1.0);
             let dx = pn / dp;

@@ -36,12 +36,27 @@ fn rotate(s: f64, c: f64, a_sin: f64, a_cos: f64) -> (f64, f64) {
 /// `mu_x`, `mu_y`: in-plane hub velocity relative to the air / (Omega R), hub axes;
 /// `mu_z`: velocity component through the disc, positive when the air flows down through it
 /// (i.e. hub moving along -z_h, or a forward-tilted disc in forward flight).
-pub fn pitt_peters_rates(lambda: [f64; 3], mu_x: f64, mu_y: f64, mu_z: f64, forcing: AeroCoefficients, omega: f64) -> [f64; 3] {
+pub fn pitt_peters_rates(
+    lambda: [f64; 3],
+    mu_x: f64,
+    mu_y: f64,
+    mu_z: f64,
+    forcing: AeroCoefficients,
+    omega: f64,
+) -> [f64; 3] {
     let mu = (mu_x * mu_x + mu_y * mu_y).sqrt();
-    let (a_sin, a_cos) = if mu > 0.0 { (mu_y / mu, mu_x / mu) } else { (0.0, 1.0) };
+    let (a_sin, a_cos) = if mu > 0.0 {
+        (mu_y / mu, mu_x / mu)
+    } else {
+        (0.0, 1.0)
+    };
     let lam_total = lambda[0] + mu_z;
     let v_t = (mu * mu + lam_total * lam_total).sqrt();
-    let v = if v_t > 0.0 { (mu * mu + lam_total * (lam_total + lambda[0])) / v_t } else { 0.0 };
+    let v = if v_t > 0.0 {
+        (mu * mu + lam_total * (lam_total + lambda[0])) / v_t
+    } else {
+        0.0
+    };
     let chi = mu.atan2(lam_total.abs());
     let x = (0.5 * chi).tan();
 
@@ -93,7 +108,15 @@ mod tests {
     #[test]
     fn hover_is_momentum_theory() {
         let ct = 0.005;
-        let l = steady(0.0, 0.0, 0.0, AeroCoefficients { thrust: ct, ..Default::default() });
+        let l = steady(
+            0.0,
+            0.0,
+            0.0,
+            AeroCoefficients {
+                thrust: ct,
+                ..Default::default()
+            },
+        );
         assert!((l[0] - (ct / 2.0).sqrt()).abs() < 1e-9 * l[0].max(1.0));
         assert!(l[1].abs() < 1e-12 && l[2].abs() < 1e-12);
     }
@@ -102,13 +125,33 @@ mod tests {
     fn forward_flight_gives_more_inflow_over_the_tail_and_glauert_limit() {
         let ct = 0.005;
         let mu = 0.3;
-        let l = steady(mu, 0.0, 0.0, AeroCoefficients { thrust: ct, ..Default::default() });
+        let l = steady(
+            mu,
+            0.0,
+            0.0,
+            AeroCoefficients {
+                thrust: ct,
+                ..Default::default()
+            },
+        );
         assert!(l[2] > 0.0, "lambda1c = {}", l[2]);
         // High-speed limit: lambda0 ~ C_T / (2 mu).
-        assert!((l[0] - ct / (2.0 * mu)).abs() / l[0] < 0.02, "lambda0 = {}", l[0]);
+        assert!(
+            (l[0] - ct / (2.0 * mu)).abs() / l[0] < 0.02,
+            "lambda0 = {}",
+            l[0]
+        );
         // Sideward flight to starboard: the inflow gradient turns with the wind: lambda1s < 0
         // (more inflow on the port side, which is downwind).
-        let ls = steady(0.0, mu, 0.0, AeroCoefficients { thrust: ct, ..Default::default() });
+        let ls = steady(
+            0.0,
+            mu,
+            0.0,
+            AeroCoefficients {
+                thrust: ct,
+                ..Default::default()
+            },
+        );
         assert!(ls[1] < 0.0 && ls[2].abs() < 1e-9, "{ls:?}");
         assert!((ls[0] - l[0]).abs() < 1e-12);
     }
@@ -116,10 +159,28 @@ mod tests {
     #[test]
     fn moment_forcing_signs() {
         // Lift concentrated on the advancing side (negative roll moment) -> lambda1s > 0.
-        let l = steady(0.0, 0.0, 0.0, AeroCoefficients { thrust: 0.005, roll: -1e-4, pitch: 0.0 });
+        let l = steady(
+            0.0,
+            0.0,
+            0.0,
+            AeroCoefficients {
+                thrust: 0.005,
+                roll: -1e-4,
+                pitch: 0.0,
+            },
+        );
         assert!(l[1] > 0.0);
         // Lift over the tail (nose-down moment) -> lambda1c > 0.
-        let l = steady(0.0, 0.0, 0.0, AeroCoefficients { thrust: 0.005, roll: 0.0, pitch: -1e-4 });
+        let l = steady(
+            0.0,
+            0.0,
+            0.0,
+            AeroCoefficients {
+                thrust: 0.005,
+                roll: 0.0,
+                pitch: -1e-4,
+            },
+        );
         assert!(l[2] > 0.0);
     }
 }

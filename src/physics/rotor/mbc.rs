@@ -70,7 +70,14 @@ fn harmonic_count(n: usize) -> usize {
 
 /// One row of M and its first and second azimuth derivatives, written into the slices.
 /// `differential` is the value of the differential column (only used when N is even).
-pub fn mbc_row(n: usize, psi: f64, differential: f64, m: &mut [f64], dm: &mut [f64], ddm: &mut [f64]) {
+pub fn mbc_row(
+    n: usize,
+    psi: f64,
+    differential: f64,
+    m: &mut [f64],
+    dm: &mut [f64],
+    ddm: &mut [f64],
+) {
     m[0] = 1.0;
     dm[0] = 0.0;
     ddm[0] = 0.0;
@@ -114,7 +121,10 @@ impl BladeSet {
             return Err(BladeModeError { blades: n, n_v });
         }
         let azimuths: Vec<f64> = (0..n_v).map(|k| TAU * k as f64 / n_v as f64).collect();
-        let differential: Vec<f64> = azimuths.iter().map(|&p| (0.5 * n as f64 * p).cos()).collect();
+        let differential: Vec<f64> = azimuths
+            .iter()
+            .map(|&p| (0.5 * n as f64 * p).cos())
+            .collect();
         let mut set = Self::build(n, &azimuths, &differential, n as f64 / n_v as f64);
         let mtm = set.m.transpose() * &set.m;
         let chol = mtm.cholesky().ok_or(BladeModeError { blades: n, n_v })?;
@@ -125,12 +135,18 @@ impl BladeSet {
     /// The blade set of the real blades at rotor azimuth `psi_r` (blade 1 at psi_r).
     pub fn real_blades(n: usize, psi_r: f64) -> BladeSet {
         let azimuths: Vec<f64> = (0..n).map(|k| psi_r + TAU * k as f64 / n as f64).collect();
-        let differential: Vec<f64> = (0..n).map(|k| if k % 2 == 0 { 1.0 } else { -1.0 }).collect();
+        let differential: Vec<f64> = (0..n)
+            .map(|k| if k % 2 == 0 { 1.0 } else { -1.0 })
+            .collect();
         let mut set = Self::build(n, &azimuths, &differential, 1.0);
         // Equally spaced real blades: M^-1 = (1/N) diag(1, 2, ..., 2, 1) M^T exactly.
         let mut pinv = set.m.transpose();
         for i in 0..n {
-            let weight = if i == 0 || (n % 2 == 0 && i == n - 1) { 1.0 } else { 2.0 };
+            let weight = if i == 0 || (n % 2 == 0 && i == n - 1) {
+                1.0
+            } else {
+                2.0
+            };
             pinv.row_mut(i).scale_mut(weight / n as f64);
         }
         set.m_pinv = pinv;
@@ -151,7 +167,14 @@ impl BladeSet {
                 ddm[(i, j)] = ddr[j];
             }
         }
-        BladeSet { azimuths: azimuths.to_vec(), m, dm, ddm, m_pinv: DMatrix::zeros(n, k), load_scale }
+        BladeSet {
+            azimuths: azimuths.to_vec(),
+            m,
+            dm,
+            ddm,
+            m_pinv: DMatrix::zeros(n, k),
+            load_scale,
+        }
     }
 }
 
@@ -174,7 +197,9 @@ mod tests {
 
     fn identity_error(set: &BladeSet) -> f64 {
         let n = set.m.ncols();
-        (&set.m_pinv * &set.m - DMatrix::<f64>::identity(n, n)).abs().max()
+        (&set.m_pinv * &set.m - DMatrix::<f64>::identity(n, n))
+            .abs()
+            .max()
     }
 
     #[test]
@@ -212,7 +237,10 @@ mod tests {
             for n_v in 1..n {
                 let err = BladeSet::virtual_blades(n, n_v).unwrap_err();
                 let text = err.to_string();
-                assert!(text.contains(&format!("N_V = {n_v}")) && text.contains(&format!(">= {n}")), "{text}");
+                assert!(
+                    text.contains(&format!("N_V = {n_v}")) && text.contains(&format!(">= {n}")),
+                    "{text}"
+                );
             }
         }
     }
@@ -246,7 +274,10 @@ mod tests {
     #[test]
     fn names() {
         assert_eq!(coordinate_names(4), ["beta0", "beta1s", "beta1c", "betad"]);
-        assert_eq!(coordinate_names(5), ["beta0", "beta1s", "beta1c", "beta2s", "beta2c"]);
+        assert_eq!(
+            coordinate_names(5),
+            ["beta0", "beta1s", "beta1c", "beta2s", "beta2c"]
+        );
         assert_eq!(coordinate_names(2), ["beta0", "betad"]);
     }
 }

@@ -94,7 +94,13 @@ impl MainRotor {
         let mut add = |a: f64, b: f64, count: usize, lifting: bool| {
             for (x, w) in gauss_legendre(count) {
                 let r = 0.5 * (a + b) + 0.5 * (b - a) * x;
-                stations.push(Station { r, weight: 0.5 * (b - a) * w, chord: chord_at(r), twist: cfg.twist * r / radius, lifting });
+                stations.push(Station {
+                    r,
+                    weight: 0.5 * (b - a) * w,
+                    chord: chord_at(r),
+                    twist: cfg.twist * r / radius,
+                    lifting,
+                });
             }
         };
         let lift_tip = cfg.tip_loss * radius;
@@ -143,7 +149,9 @@ impl MainRotor {
     /// in vacuum).
     pub fn flap_frequency_ratio(&self) -> f64 {
         let b = &self.blade;
-        (1.0 + b.flap_spring / (b.flap_inertia * b.omega * b.omega) + b.hinge_offset * b.first_moment / b.flap_inertia).sqrt()
+        (1.0 + b.flap_spring / (b.flap_inertia * b.omega * b.omega)
+            + b.hinge_offset * b.first_moment / b.flap_inertia)
+            .sqrt()
     }
 
     /// Lock number gamma = rho a c R^4 / I_beta at density `rho`.
@@ -175,7 +183,14 @@ impl MainRotor {
 
     /// Evaluate the rotor. `hub_velocity` (m/s) and `body_rate` (rad/s) are in body axes;
     /// the hub velocity is that of the hub centre relative to the air.
-    pub fn evaluate(&self, state: &RotorState, hub_velocity: Vec3, body_rate: Vec3, density: f64, pitch: &Pitch) -> RotorOutput {
+    pub fn evaluate(
+        &self,
+        state: &RotorState,
+        hub_velocity: Vec3,
+        body_rate: Vec3,
+        density: f64,
+        pitch: &Pitch,
+    ) -> RotorOutput {
         let set = self.blade_set(state.azimuth);
         let om = self.omega;
         let b = DVector::from_column_slice(state.flap);
@@ -184,11 +199,20 @@ impl MainRotor {
         let beta = &set.m * &b;
         let beta_dot = &set.m * &b_dot + &mdot_b;
 
-        let hub = HubMotion { velocity: self.to_local * hub_velocity, omega: self.to_local * body_rate * self.mirror, density };
-        let inflow = Inflow { lambda0: state.inflow[0], lambda1s: state.inflow[1], lambda1c: state.inflow[2] };
+        let hub = HubMotion {
+            velocity: self.to_local * hub_velocity,
+            omega: self.to_local * body_rate * self.mirror,
+            density,
+        };
+        let inflow = Inflow {
+            lambda0: state.inflow[0],
+            lambda1s: state.inflow[1],
+            lambda1c: state.inflow[2],
+        };
         let k_count = set.azimuths.len();
         let mut beta_ddot = DVector::zeros(k_count);
-        let (mut force, mut moment, mut aero_force, mut aero_moment) = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+        let (mut force, mut moment, mut aero_force, mut aero_moment) =
+            (Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
         let (mut fit_c, mut fit_s) = (0.0, 0.0);
         for k in 0..k_count {
             let psi = set.azimuths[k];

@@ -1,0 +1,443 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The FMU interface of the rotorcraft model: the one source of truth. build.rs turns it into
+     src/fmi2/variables.rs (value references, GUID); tests/model_description.rs checks the contract
+     of DESIGN.md section 6. Value references are unique across all types:
+     parameters 1.., inputs 101.., continuous outputs 201.., trim outputs 301.. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="Rotorcraft"
+  guid="{6a356ea1-45ca-4890-807e-64217c7b7a87}"
+  description="Nonlinear helicopter flight mechanics with individual-blade flapping and discrete rotating virtual blades"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  generationTool="rotorcraft"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="Rotorcraft"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="ft" factor="3.280839895013123"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="kt" factor="1.9438444924406046"/>
+      <DisplayUnit name="ft/min" factor="196.85039370078738"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+      <DisplayUnit name="g" factor="0.10197162129779283"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+  </UnitDefinitions>
+
+  <TypeDefinitions>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m"/>
+    </SimpleType>
+    <SimpleType name="Velocity">
+      <Real quantity="Velocity" unit="m/s"/>
+    </SimpleType>
+    <SimpleType name="Acceleration">
+      <Real quantity="Acceleration" unit="m/s2"/>
+    </SimpleType>
+    <SimpleType name="Force">
+      <Real quantity="Force" unit="N"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m"/>
+    </SimpleType>
+    <SimpleType name="Power">
+      <Real quantity="Power" unit="W"/>
+    </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
+  </TypeDefinitions>
+
+  <LogCategories>
+    <Category name="logStatusError" description="Log messages with status fmi2Error or fmi2Fatal"/>
+    <Category name="logStatusWarning" description="Log messages with status fmi2Warning"/>
+    <Category name="logCalls" description="Log every call of an fmi2 function with its arguments"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
+
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="aircraft" valueReference="1" causality="parameter" variability="fixed"
+      description="Aircraft to simulate: a built-in name (&quot;bo105&quot;, &quot;aw09&quot;) or the path of a TOML aircraft configuration file">
+      <String start="bo105"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="N_V" valueReference="2" causality="parameter" variability="tunable"
+      description="Main-rotor blade model: 0 = the N real blades at their true azimuths; N_V &gt;= N: N_V virtual blades at fixed, equally spaced azimuths 2 pi (k-1)/N_V with hub loads scaled by N/N_V (Capone and Aba); 0 &lt; N_V &lt; N is rejected. May be changed between communication steps">
+      <Integer min="0" start="10"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="trim" valueReference="3" causality="parameter" variability="fixed"
+      description="If true, trim the aircraft during initialization (Newton-Raphson on the virtual-blade model, periodic trim for N_V = 0) at V_trim, h_trim, gamma_trim, turn_rate_trim, beta_trim; the inputs are increments to the trimmed controls. If false, no trim is run and trim_converged is false">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="V_trim" valueReference="4" causality="parameter" variability="fixed"
+      description="Trim true airspeed, m/s (displayUnit kt); default 60 kt">
+      <Real declaredType="Velocity" unit="m/s" displayUnit="kt" min="0" start="30.866666666666667"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="h_trim" valueReference="5" causality="parameter" variability="fixed"
+      description="Trim altitude above mean sea level in the ISA atmosphere, m, positive up (displayUnit ft); also the initial altitude h">
+      <Real declaredType="Length" unit="m" displayUnit="ft" start="0"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="gamma_trim" valueReference="6" causality="parameter" variability="fixed"
+      description="Trim flight-path angle above the horizontal, rad, positive climbing (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="turn_rate_trim" valueReference="7" causality="parameter" variability="fixed"
+      description="Trim turn rate (rate of change of heading psi), rad/s, positive turning right, clockwise seen from above (displayUnit deg/s); 0 = straight flight">
+      <Real declaredType="AngularVelocity" unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="beta_trim" valueReference="8" causality="parameter" variability="fixed"
+      description="Trim sideslip angle, rad, positive with the relative wind from the right, v &gt; 0 (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="step_size_internal" valueReference="9" causality="parameter" variability="fixed"
+      description="Internal fixed RK4 integration step, s; each communication step is split into equal sub-steps no longer than this. The real-blade model (N_V = 0) needs about 5 deg of rotor azimuth per step or less">
+      <Real declaredType="Time" unit="s" min="1e-06" start="0.001"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="d_theta0" valueReference="101" causality="input" variability="continuous"
+      description="Main-rotor collective pitch increment added to the trimmed collective, rad (displayUnit deg); positive increases blade pitch and thrust">
+      <Real declaredType="Angle" unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="d_theta1s" valueReference="102" causality="input" variability="continuous"
+      description="Main-rotor longitudinal cyclic increment added to the trimmed theta1s, rad (displayUnit deg); theta(psi) = theta0 + theta_tw r/R + theta1s sin(psi) + theta1c cos(psi), negative tilts the disc forward (nose down)">
+      <Real declaredType="Angle" unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="d_theta1c" valueReference="103" causality="input" variability="continuous"
+      description="Main-rotor lateral cyclic increment added to the trimmed theta1c, rad (displayUnit deg); positive tilts the disc to port (roll left) for a counterclockwise rotor">
+      <Real declaredType="Angle" unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="d_theta0tr" valueReference="104" causality="input" variability="continuous"
+      description="Tail-rotor collective pitch increment added to the trimmed tail-rotor collective, rad (displayUnit deg); positive increases tail-rotor thrust (along body +y for a counterclockwise main rotor, yawing the nose left)">
+      <Real declaredType="Angle" unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="u" valueReference="201" causality="output" variability="continuous"
+      description="Velocity of the CG along body x (forward), m/s; relative to the earth and, without wind, to the air">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="v" valueReference="202" causality="output" variability="continuous"
+      description="Velocity of the CG along body y (right), m/s">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="w" valueReference="203" causality="output" variability="continuous"
+      description="Velocity of the CG along body z (down), m/s">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="p" valueReference="204" causality="output" variability="continuous"
+      description="Body roll rate about x, rad/s, positive right wing down (displayUnit deg/s)">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="q" valueReference="205" causality="output" variability="continuous"
+      description="Body pitch rate about y, rad/s, positive nose up (displayUnit deg/s)">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="r" valueReference="206" causality="output" variability="continuous"
+      description="Body yaw rate about z, rad/s, positive nose right (displayUnit deg/s)">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="phi" valueReference="207" causality="output" variability="continuous"
+      description="Roll attitude (Euler 3-2-1 bank angle), rad, positive right wing down (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="theta" valueReference="208" causality="output" variability="continuous"
+      description="Pitch attitude (Euler 3-2-1), rad, positive nose up (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="psi" valueReference="209" causality="output" variability="continuous"
+      description="Heading (Euler 3-2-1 yaw angle), rad, positive nose right, clockwise from north seen from above (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="x_N" valueReference="210" causality="output" variability="continuous"
+      description="CG position, north component in NED earth axes, m">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="y_E" valueReference="211" causality="output" variability="continuous"
+      description="CG position, east component in NED earth axes, m">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="h" valueReference="212" causality="output" variability="continuous"
+      description="Altitude above mean sea level, h = -z_D (NED down position), m, positive up (displayUnit ft)">
+      <Real declaredType="Length" unit="m" displayUnit="ft"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="V_T" valueReference="213" causality="output" variability="continuous"
+      description="True airspeed, magnitude of the air-relative CG velocity, m/s (displayUnit kt)">
+      <Real declaredType="Velocity" unit="m/s" displayUnit="kt"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="alpha" valueReference="214" causality="output" variability="continuous"
+      description="Fuselage angle of attack atan2(w, u), rad, positive with the relative wind from below (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="beta" valueReference="215" causality="output" variability="continuous"
+      description="Sideslip angle asin(v / V_T), rad, positive with the relative wind from the right (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="gamma" valueReference="216" causality="output" variability="continuous"
+      description="Flight-path angle of the earth-relative velocity above the horizontal, rad, positive climbing (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="a_x" valueReference="217" causality="output" variability="continuous"
+      description="Specific force at the CG along body x (what an accelerometer reads: acceleration minus gravity), m/s2, positive forward">
+      <Real declaredType="Acceleration" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="a_y" valueReference="218" causality="output" variability="continuous"
+      description="Specific force at the CG along body y (accelerometer reading), m/s2, positive right">
+      <Real declaredType="Acceleration" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="a_z" valueReference="219" causality="output" variability="continuous"
+      description="Specific force at the CG along body z (accelerometer reading), m/s2, positive down; about -9.81 m/s2 in steady level flight">
+      <Real declaredType="Acceleration" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="beta0" valueReference="220" causality="output" variability="continuous"
+      description="Main-rotor coning angle (multi-blade coordinate, non-rotating), rad, positive tip up (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="beta1c" valueReference="221" causality="output" variability="continuous"
+      description="Main-rotor longitudinal flapping, beta(psi) = beta0 + beta1s sin(psi) + beta1c cos(psi) + ..., rad; positive tilts the disc forward, blade high over the tail (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="beta1s" valueReference="222" causality="output" variability="continuous"
+      description="Main-rotor lateral flapping (coefficient of sin(psi)), rad; positive tilts the disc to port, blade high at psi = 90 deg (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="lambda0" valueReference="223" causality="output" variability="continuous"
+      description="Main-rotor uniform induced inflow ratio v_i0 / (Omega R) (Pitt-Peters state), dimensionless, positive down through the disc">
+      <Real/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="theta0" valueReference="224" causality="output" variability="continuous"
+      description="Main-rotor collective pitch at the rotor centre applied to the blades (trim value + d_theta0), rad (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="theta1s" valueReference="225" causality="output" variability="continuous"
+      description="Main-rotor longitudinal cyclic applied (trim value + d_theta1s), rad; negative tilts the disc forward (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="theta1c" valueReference="226" causality="output" variability="continuous"
+      description="Main-rotor lateral cyclic applied (trim value + d_theta1c), rad; positive tilts the disc to port (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="theta0tr" valueReference="227" causality="output" variability="continuous"
+      description="Tail-rotor collective pitch applied (trim value + d_theta0tr), rad (displayUnit deg)">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="thrust" valueReference="228" causality="output" variability="continuous"
+      description="Main-rotor thrust along the shaft, N, positive upwards (towards -z of the hub axes)">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="power" valueReference="229" causality="output" variability="continuous"
+      description="Main-rotor shaft power, rotor torque times Omega, W, positive when absorbed by the rotor (displayUnit kW)">
+      <Real declaredType="Power" unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="F_hub_x" valueReference="230" causality="output" variability="continuous"
+      description="Main-rotor force on the airframe at the hub, body x component, N, positive forward">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="F_hub_y" valueReference="231" causality="output" variability="continuous"
+      description="Main-rotor force on the airframe at the hub, body y component, N, positive right">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="F_hub_z" valueReference="232" causality="output" variability="continuous"
+      description="Main-rotor force on the airframe at the hub, body z component, N, positive down (negative in hover)">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="M_hub_x" valueReference="233" causality="output" variability="continuous"
+      description="Main-rotor moment on the airframe about the hub centre, body x component, N.m, positive rolling right">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="M_hub_y" valueReference="234" causality="output" variability="continuous"
+      description="Main-rotor moment on the airframe about the hub centre, body y component, N.m, positive pitching nose up">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="M_hub_z" valueReference="235" causality="output" variability="continuous"
+      description="Main-rotor moment on the airframe about the hub centre, body z component, N.m, positive yawing nose right; the drag-torque reaction of a counterclockwise rotor makes it positive">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="trim_converged" valueReference="301" causality="output" variability="discrete"
+      description="True if the initialization trim converged to its tolerance; false if it failed or trim = false. Set once, at the end of initialization">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="trim_residual" valueReference="302" causality="output" variability="discrete"
+      description="Final residual norm of the initialization trim (of the frozen state derivatives and outputs, in SI units); 0 if trim = false. Set once, at the end of initialization">
+      <Real/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="14"/> <!-- u -->
+      <Unknown index="15"/> <!-- v -->
+      <Unknown index="16"/> <!-- w -->
+      <Unknown index="17"/> <!-- p -->
+      <Unknown index="18"/> <!-- q -->
+      <Unknown index="19"/> <!-- r -->
+      <Unknown index="20"/> <!-- phi -->
+      <Unknown index="21"/> <!-- theta -->
+      <Unknown index="22"/> <!-- psi -->
+      <Unknown index="23"/> <!-- x_N -->
+      <Unknown index="24"/> <!-- y_E -->
+      <Unknown index="25"/> <!-- h -->
+      <Unknown index="26"/> <!-- V_T -->
+      <Unknown index="27"/> <!-- alpha -->
+      <Unknown index="28"/> <!-- beta -->
+      <Unknown index="29"/> <!-- gamma -->
+      <Unknown index="30"/> <!-- a_x -->
+      <Unknown index="31"/> <!-- a_y -->
+      <Unknown index="32"/> <!-- a_z -->
+      <Unknown index="33"/> <!-- beta0 -->
+      <Unknown index="34"/> <!-- beta1c -->
+      <Unknown index="35"/> <!-- beta1s -->
+      <Unknown index="36"/> <!-- lambda0 -->
+      <Unknown index="37"/> <!-- theta0 -->
+      <Unknown index="38"/> <!-- theta1s -->
+      <Unknown index="39"/> <!-- theta1c -->
+      <Unknown index="40"/> <!-- theta0tr -->
+      <Unknown index="41"/> <!-- thrust -->
+      <Unknown index="42"/> <!-- power -->
+      <Unknown index="43"/> <!-- F_hub_x -->
+      <Unknown index="44"/> <!-- F_hub_y -->
+      <Unknown index="45"/> <!-- F_hub_z -->
+      <Unknown index="46"/> <!-- M_hub_x -->
+      <Unknown index="47"/> <!-- M_hub_y -->
+      <Unknown index="48"/> <!-- M_hub_z -->
+      <Unknown index="49"/> <!-- trim_converged -->
+      <Unknown index="50"/> <!-- trim_residual -->
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="14"/> <!-- u -->
+      <Unknown index="15"/> <!-- v -->
+      <Unknown index="16"/> <!-- w -->
+      <Unknown index="17"/> <!-- p -->
+      <Unknown index="18"/> <!-- q -->
+      <Unknown index="19"/> <!-- r -->
+      <Unknown index="20"/> <!-- phi -->
+      <Unknown index="21"/> <!-- theta -->
+      <Unknown index="22"/> <!-- psi -->
+      <Unknown index="23"/> <!-- x_N -->
+      <Unknown index="24"/> <!-- y_E -->
+      <Unknown index="25"/> <!-- h -->
+      <Unknown index="26"/> <!-- V_T -->
+      <Unknown index="27"/> <!-- alpha -->
+      <Unknown index="28"/> <!-- beta -->
+      <Unknown index="29"/> <!-- gamma -->
+      <Unknown index="30"/> <!-- a_x -->
+      <Unknown index="31"/> <!-- a_y -->
+      <Unknown index="32"/> <!-- a_z -->
+      <Unknown index="33"/> <!-- beta0 -->
+      <Unknown index="34"/> <!-- beta1c -->
+      <Unknown index="35"/> <!-- beta1s -->
+      <Unknown index="36"/> <!-- lambda0 -->
+      <Unknown index="37"/> <!-- theta0 -->
+      <Unknown index="38"/> <!-- theta1s -->
+      <Unknown index="39"/> <!-- theta1c -->
+      <Unknown index="40"/> <!-- theta0tr -->
+      <Unknown index="41"/> <!-- thrust -->
+      <Unknown index="42"/> <!-- power -->
+      <Unknown index="43"/> <!-- F_hub_x -->
+      <Unknown index="44"/> <!-- F_hub_y -->
+      <Unknown index="45"/> <!-- F_hub_z -->
+      <Unknown index="46"/> <!-- M_hub_x -->
+      <Unknown index="47"/> <!-- M_hub_y -->
+      <Unknown index="48"/> <!-- M_hub_z -->
+      <Unknown index="49"/> <!-- trim_converged -->
+      <Unknown index="50"/> <!-- trim_residual -->
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
