@@ -43,3 +43,40 @@ pub fn rotor_residual(model: &Model, x: &[f64], u: &Controls) -> f64 {
 pub fn deg(d: f64) -> f64 {
     d.to_radians()
 }
+
+/// Collective (rad) giving main-rotor thrust = weight in hover with the body held fixed,
+/// by a secant iteration on the settled rotor; returns the settled state as well.
+pub fn hover_collective(model: &Model, theta0tr: f64) -> (Controls, Vec<f64>) {
+    let weight = model.body.mass * model.gravity;
+    let x0 = model.initial_state(rotorcraft::physics::frames::Vec3::zeros(), 0.0);
+    let dt = settle_step(model);
+    let thrust_error = |th: f64, x: &[f64]| {
+        let u = Controls { theta0: th, theta0tr, ..Default::default() };
+        let xs = settle_rotor(model, x, &u, 1.0, dt);
+        (model.outputs(&xs, &u).thrust - weight, xs)
+    };
+    let (mut a, mut b) = (deg(12.0), deg(15.0));
+    let (mut fa, _) = thrust_error(a, &x0);
+    let (mut fb, mut xb) = thrust_error(b, &x0);
+    for _ in 0..8 {
+        let c = b - fb * (b - a) / (fb - fa);
+        a = b;
+        fa = fb;
+        b = c;
+        let (f, x) = thrust_error(b, &xb);
+        fb = f;
+        xb = x;
+        if fb.abs() < 1e-3 * weight {
+            break;
+        }
+    }
+    (Controls { theta0: b, theta0tr, ..Default::default() }, xb)
+}
+
+/// A settling step: 2 deg of azimuth for real blades, 2 ms for virtual ones.
+pub fn settle_step(model: &Model) -> f64 {
+    match model.mode {
+        rotorcraft::BladeMode::Real => rotorcraft::physics::integrator::real_blade_step(model, 2.0),
+        rotorcraft::BladeMode::Virtual(_) => 0.002,
+    }
+}

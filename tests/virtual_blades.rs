@@ -1,0 +1,177 @@
+//! The virtual-blade method (DESIGN.md 3.3): time invariance of the virtual-blade hub loads,
+//! N/rev-only content of the real-blade hub loads, and N_V = N reproducing the real blades.
+
+mod common;
+
+use common::deg;
+use rotorcraft::physics::frames::Vec3;
+use rotorcraft::{BladeMode, Controls, Model};
+use std::f64::consts::TAU;
+
+const AIRCRAFT: [&str; 2] = ["bo105", "aw09"];
+
+/// Forward flight at 40 m/s with only beta0, beta1s, beta1c non-zero among the rotor states.
+fn forward_flight_state(model: &Model) -> Vec<f64> {
+    let mut x = vec![0.0; model.n_states()];
+    x[0] = 40.0;
+    x[2] = 1.0;
+    x[11] = -500.0;
+    let s = &model.slots[0];
+    x[s.flap] = deg(3.0);
+    x[s.flap + 1] = deg(-0.5);
+    x[s.flap + 2] = deg(1.5);
+    x
+}
+
+fn controls() -> Controls {
+    Controls { theta0: deg(13.0), theta1s: deg(-3.0), theta1c: deg(1.0), theta0tr: deg(8.0) }
+}
+
+/// The six main-rotor hub load components (force, moment about the hub), body axes.
+fn hub_loads(model: &Model, x: &[f64], u: &Controls) -> [f64; 6] {
+    let ev = model.evaluate(x, u);
+    let r = &ev.rotors[0];
+    [r.hub_force.x, r.hub_force.y, r.hub_force.z, r.hub_moment.x, r.hub_moment.y, r.hub_moment.z]
+}
+
+#[test]
+fn virtual_blade_hub_loads_are_constant_in_time() {
+    for ac in AIRCRAFT {
+        let n = Model::load(ac, 0).unwrap().rotors[0].blades;
+        for n_v in [n, n + 1, 2 * n, 3 * n] {
+            let model = Model::load(ac, n_v).unwrap();
+            let u = controls();
+            let mut x = forward_flight_state(&model);
+            let az = model.slots[0].azimuth;
+            let reference = hub_loads(&model, &x, &u);
+            let scale = reference.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for i in 1..=97 {
+                // psi_r = Omega t advances with time; the virtual blades must not see it.
+                x[az] = TAU * i as f64 / 97.0 * 3.3;
+                let loads = hub_loads(&model, &x, &u);
+                for (a, b) in loads.iter().zip(&reference) {
+                    assert!((a - b).abs() <= 1e-12 * scale, "{ac} N_V={n_v}: {a} vs {b}");
+                }
+            }
+        }
+    }
+}
+
+/// Amplitudes of harmonics 0..=max_h of samples over one period.
+fn harmonics(samples: &[f64], max_h: usize) -> Vec<f64> {
+    let k = samples.len() as f64;
+    (0..=max_h)
+        .map(|h| {
+            let (mut c, mut s) = (0.0, 0.0);
+            for (i, v) in samples.iter().enumerate() {
+                let a = TAU * h as f64 * i as f64 / k;
+                c += v * a.cos();
+                s += v * a.sin();
+            }
+            let amp = (c * c + s * s).sqrt() / k;
+            if h == 0 {
+                amp
+            } else {
+                2.0 * amp
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn real_blade_hub_loads_carry_only_multiples_of_n_per_rev() {
+    for ac in AIRCRAFT {
+        let model = Model::load(ac, 0).unwrap();
+        let n = model.rotors[0].blades;
+        let u = controls();
+        let mut x = forward_flight_state(&model);
+        let az = model.slots[0].azimuth;
+        let samples = 360;
+        let mut series = vec![Vec::with_capacity(samples); 6];
+        for i in 0..samples {
+            x[az] = TAU * i as f64 / samples as f64;
+            for (c, v) in hub_loads(&model, &x, &u).iter().enumerate() {
+                series[c].push(*v);
+            }
+        }
+        let names = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"];
+        let thrust = harmonics(&series[2], 0)[0].abs();
+        for (c, s) in series.iter().enumerate() {
+            let h = harmonics(s, n);
+            let scale = s.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(thrust);
+            for (j, amp) in h.iter().enumerate().take(n).skip(1) {
+                assert!(*amp < 1e-11 * scale, "{ac} {}: {j}/rev amplitude {amp:e} (scale {scale:e})", names[c]);
+                // The N/rev line stands far above the round-off floor in every component.
+                assert!(h[n] > 1e5 * amp.max(1e-13 * scale), "{ac} {}: {n}/rev {:e} vs {j}/rev {amp:e}", names[c], h[n]);
+            }
+        }
+        // A clear N/rev vertical force in forward flight. With only first-harmonic flapping and
+        // uniform inflow it is small (measured: 8e-4 of thrust for the Bo105, 5e-5 for the
+        // 5-bladed AW09), but it is there and orders of magnitude above round-off.
+        let nrev = harmonics(&series[2], n)[n];
+        assert!(nrev > 1e-5 * thrust && nrev < 0.2 * thrust, "{ac}: {n}/rev Fz amplitude {nrev} vs thrust {thrust}");
+        // And the virtual-blade loads are free of it (constant, tested above) with a mean close
+        // to the real-blade mean.
+        let virt = Model::load(ac, 3 * n).unwrap();
+        let fz_virtual = hub_loads(&virt, &x, &u)[2].abs();
+        assert!((fz_virtual - thrust).abs() < 0.02 * thrust, "{ac}: virtual Fz {fz_virtual} vs real mean {thrust}");
+    }
+}
+
+#[test]
+fn equal_blade_counts_reproduce_the_real_blades_at_zero_azimuth() {
+    for ac in AIRCRAFT {
+        let real = Model::load(ac, 0).unwrap();
+        let n = real.rotors[0].blades;
+        let virt = Model::load(ac, n).unwrap();
+        assert_eq!(virt.mode, BladeMode::Virtual(n));
+        let mut x = forward_flight_state(&real);
+        // Exercise every state: all flap coordinates, rates, inflow and body rates non-zero.
+        let s = real.slots[0];
+        for i in 0..n {
+            x[s.flap + i] += deg(0.2) * (i as f64 + 1.0);
+            x[s.flap_rate + i] = 0.05 * (i as f64 - 1.5);
+        }
+        x[s.inflow] = 0.03;
+        x[s.inflow + 1] = 0.004;
+        x[s.inflow + 2] = 0.01;
+        x[3] = 0.1;
+        x[4] = -0.05;
+        x[5] = 0.2;
+        x[6] = 0.05;
+        x[7] = 0.04;
+        let u = controls();
+        let a = real.derivatives(&x, &u);
+        let b = virt.derivatives(&x, &u);
+        let names = real.state_names();
+        for i in 0..a.len() {
+            let tol = 1e-10 * (1.0 + a[i].abs());
+            assert!((a[i] - b[i]).abs() < tol, "{ac} {}: real {} vs N_V=N {}", names[i], a[i], b[i]);
+        }
+        // Away from psi_r = 0 the real blades move on, the virtual ones do not.
+        x[s.azimuth] = 0.3;
+        assert_eq!(virt.derivatives(&x, &u)[s.flap_rate..s.inflow], b[s.flap_rate..s.inflow]);
+        assert_ne!(real.derivatives(&x, &u)[s.flap_rate..s.inflow], a[s.flap_rate..s.inflow]);
+    }
+}
+
+#[test]
+fn fewer_virtual_than_real_blades_is_a_clear_error() {
+    for (ac, n) in [("bo105", 4), ("aw09", 5)] {
+        for n_v in 1..n {
+            let err = Model::load(ac, n_v).unwrap_err().to_string();
+            assert!(err.contains(&format!("N_V = {n_v}")) && err.contains(&format!("{n}-bladed")), "{err}");
+        }
+    }
+}
+
+#[test]
+fn switching_mode_keeps_the_state_layout() {
+    let mut model = Model::load("aw09", 0).unwrap();
+    let names = model.state_names();
+    let x = model.initial_state(Vec3::new(30.0, 0.0, 0.0), 100.0);
+    model.set_mode(BladeMode::Virtual(10)).unwrap();
+    assert_eq!(model.state_names(), names);
+    assert_eq!(model.derivatives(&x, &controls()).len(), x.len());
+    assert!(model.set_mode(BladeMode::Virtual(3)).is_err());
+}
