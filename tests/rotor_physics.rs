@@ -3,7 +3,9 @@
 
 mod common;
 
-use common::{deg, hover_collective, rotor_only_derivatives, rotor_residual, settle_rotor, settle_step};
+use common::{
+    deg, hover_collective, rotor_only_derivatives, rotor_residual, settle_rotor, settle_step,
+};
 use nalgebra::DMatrix;
 use rotorcraft::physics::config::load_aircraft;
 use rotorcraft::physics::frames::Vec3;
@@ -27,9 +29,16 @@ fn hover_inflow_is_momentum_theory() {
             let ct = y.thrust / (1.225 * PI * r.radius.powi(2) * omega_r * omega_r);
             let lambda0 = x[model.slots[0].inflow];
             let momentum = (ct / 2.0).sqrt();
-            assert!((lambda0 - momentum).abs() < 0.01 * momentum, "{ac} {:?}: lambda0 {lambda0} vs sqrt(C_T/2) {momentum}", model.mode);
+            assert!(
+                (lambda0 - momentum).abs() < 0.01 * momentum,
+                "{ac} {:?}: lambda0 {lambda0} vs sqrt(C_T/2) {momentum}",
+                model.mode
+            );
             // Axisymmetric hover: no harmonic inflow.
-            assert!(x[model.slots[0].inflow + 1].abs() < 1e-3 * lambda0 && x[model.slots[0].inflow + 2].abs() < 1e-3 * lambda0);
+            assert!(
+                x[model.slots[0].inflow + 1].abs() < 1e-3 * lambda0
+                    && x[model.slots[0].inflow + 2].abs() < 1e-3 * lambda0
+            );
         }
     }
 }
@@ -43,10 +52,23 @@ fn hover_thrust_and_power_match_blade_element_momentum_theory() {
     cfg.main_rotor[0].drag_d2 = 0.0;
     let model = Model::new(&cfg, BladeMode::Virtual(8)).unwrap();
     let r = &model.rotors[0];
-    let (a, sigma, tw) = (cfg.main_rotor[0].lift_slope, r.solidity, cfg.main_rotor[0].twist);
+    let (a, sigma, tw) = (
+        cfg.main_rotor[0].lift_slope,
+        r.solidity,
+        cfg.main_rotor[0].twist,
+    );
     for theta0 in [deg(8.0), deg(12.0), deg(15.0)] {
-        let u = Controls { theta0, ..Default::default() };
-        let x = settle_rotor(&model, &model.initial_state(Vec3::zeros(), 0.0), &u, 1.5, 0.002);
+        let u = Controls {
+            theta0,
+            ..Default::default()
+        };
+        let x = settle_rotor(
+            &model,
+            &model.initial_state(Vec3::zeros(), 0.0),
+            &u,
+            1.5,
+            0.002,
+        );
         assert!(rotor_residual(&model, &x, &u) < 1e-6);
         let y = model.outputs(&x, &u);
         let omega_r = r.omega * r.radius;
@@ -61,8 +83,15 @@ fn hover_thrust_and_power_match_blade_element_momentum_theory() {
         let thrust = ct * norm;
         let power = cp * norm * omega_r;
         let main_power = y.rotors[0].power;
-        assert!((y.thrust - thrust).abs() < 0.03 * thrust, "theta0 {theta0}: thrust {} vs BEMT {thrust}", y.thrust);
-        assert!((main_power - power).abs() < 0.03 * power, "theta0 {theta0}: power {main_power} vs BEMT {power}");
+        assert!(
+            (y.thrust - thrust).abs() < 0.03 * thrust,
+            "theta0 {theta0}: thrust {} vs BEMT {thrust}",
+            y.thrust
+        );
+        assert!(
+            (main_power - power).abs() < 0.03 * power,
+            "theta0 {theta0}: power {main_power} vs BEMT {power}"
+        );
     }
 }
 
@@ -100,7 +129,10 @@ fn flap_frequency_in_vacuum_is_lambda_beta_omega() {
         let mut model = Model::load(ac, 0).unwrap();
         model.rotors[0].set_aerodynamics(false);
         let ratio = model.rotors[0].flap_frequency_ratio();
-        assert!((ratio - expected_ratio).abs() < 0.005, "{ac}: lambda_beta {ratio}");
+        assert!(
+            (ratio - expected_ratio).abs() < 0.005,
+            "{ac}: lambda_beta {ratio}"
+        );
         let omega = model.rotors[0].omega;
 
         // Real blades: pluck blade 1 alone and time its oscillation in the rotating frame.
@@ -130,7 +162,10 @@ fn flap_frequency_in_vacuum_is_lambda_beta_omega() {
         }
         let period = 2.0 * (crossings[6] - crossings[0]) / 6.0;
         let measured = 2.0 * PI / period / omega;
-        assert!((measured - ratio).abs() < 0.005 * ratio, "{ac} real blades: {measured} vs {ratio}");
+        assert!(
+            (measured - ratio).abs() < 0.005 * ratio,
+            "{ac} real blades: {measured} vs {ratio}"
+        );
 
         // Virtual blades: the coning eigenvalue of the multi-blade system is +-i lambda_beta Omega,
         // the cyclic ones (lambda_beta -+ 1) Omega in the non-rotating frame.
@@ -140,8 +175,14 @@ fn flap_frequency_in_vacuum_is_lambda_beta_omega() {
             let x = model.initial_state(Vec3::zeros(), 0.0);
             let eig = flap_jacobian(&model, &x, &u).complex_eigenvalues();
             for target in [ratio, ratio - 1.0, ratio + 1.0] {
-                let hit = eig.iter().any(|e| e.re.abs() < 1e-6 * omega && (e.im.abs() - target * omega).abs() < 0.005 * target * omega);
-                assert!(hit, "{ac} N_V={n_v}: no undamped mode at {target} Omega in {eig:?}");
+                let hit = eig.iter().any(|e| {
+                    e.re.abs() < 1e-6 * omega
+                        && (e.im.abs() - target * omega).abs() < 0.005 * target * omega
+                });
+                assert!(
+                    hit,
+                    "{ac} N_V={n_v}: no undamped mode at {target} Omega in {eig:?}"
+                );
             }
         }
     }
@@ -151,7 +192,11 @@ fn flap_frequency_in_vacuum_is_lambda_beta_omega() {
 fn settled(model: &Model, x0: &[f64], u: &Controls) -> (Vec<f64>, Vec3, Vec3) {
     let x = settle_rotor(model, x0, u, 1.5, settle_step(model));
     let ev = model.evaluate(&x, u);
-    (x.clone(), ev.main_rotor_loads.force, ev.main_rotor_loads.moment)
+    (
+        x.clone(),
+        ev.main_rotor_loads.force,
+        ev.main_rotor_loads.moment,
+    )
 }
 
 #[test]
@@ -163,21 +208,38 @@ fn cyclic_signs() {
         let y0 = model.outputs(&x0, &trim);
 
         // Forward cyclic theta1s < 0: disc tilts forward (beta1c > 0), nose-down moment.
-        let fwd = Controls { theta1s: deg(-2.0), ..trim };
+        let fwd = Controls {
+            theta1s: deg(-2.0),
+            ..trim
+        };
         let (x, _, m) = settled(&model, &x0, &fwd);
         let y = model.outputs(&x, &fwd);
-        assert!(y.rotors[0].beta1c - y0.rotors[0].beta1c > deg(1.0), "{ac}: beta1c {}", y.rotors[0].beta1c);
+        assert!(
+            y.rotors[0].beta1c - y0.rotors[0].beta1c > deg(1.0),
+            "{ac}: beta1c {}",
+            y.rotors[0].beta1c
+        );
         assert!(m.y < m0.y, "{ac}: pitch moment {} vs {}", m.y, m0.y);
 
         // Left cyclic theta1c > 0: disc tilts to port (beta1s > 0), rolling moment to the left.
-        let left = Controls { theta1c: deg(2.0), ..trim };
+        let left = Controls {
+            theta1c: deg(2.0),
+            ..trim
+        };
         let (x, _, m) = settled(&model, &x0, &left);
         let y = model.outputs(&x, &left);
-        assert!(y.rotors[0].beta1s - y0.rotors[0].beta1s > deg(1.0), "{ac}: beta1s {}", y.rotors[0].beta1s);
+        assert!(
+            y.rotors[0].beta1s - y0.rotors[0].beta1s > deg(1.0),
+            "{ac}: beta1s {}",
+            y.rotors[0].beta1s
+        );
         assert!(m.x < m0.x, "{ac}: roll moment {} vs {}", m.x, m0.x);
 
         // More collective, more thrust.
-        let up = Controls { theta0: trim.theta0 + deg(1.0), ..trim };
+        let up = Controls {
+            theta0: trim.theta0 + deg(1.0),
+            ..trim
+        };
         let (x, _, _) = settled(&model, &x0, &up);
         assert!(model.outputs(&x, &up).thrust > 1.05 * y0.thrust);
     }
@@ -195,8 +257,12 @@ fn body_rates_are_damped_by_the_rotor() {
                 let (xs, _, m) = settled(&model, &x, &trim);
                 let damping = (m[axis] - m0[axis]) / 0.1;
                 // The hub moment itself (about the hub centre) opposes the rate too.
-                let hub = model.evaluate(&xs, &trim).rotors[0].hub_moment[axis] - model.evaluate(&x0, &trim).rotors[0].hub_moment[axis];
-                assert!(hub < 0.0, "{ac}: hub moment change {hub} for a positive rate about axis {axis}");
+                let hub = model.evaluate(&xs, &trim).rotors[0].hub_moment[axis]
+                    - model.evaluate(&x0, &trim).rotors[0].hub_moment[axis];
+                assert!(
+                    hub < 0.0,
+                    "{ac}: hub moment change {hub} for a positive rate about axis {axis}"
+                );
                 // Quasi-steady centre-spring theory (Padfield ch. 3/4) with dynamic inflow lowering the
                 // effective Lock number in hover, gamma* = gamma / (1 + sigma a / (16 lambda0)):
                 // tip-path-plane lag 16 q/(gamma* Omega) / sqrt(1 + S*^2), S* = 8 (lambda_beta^2 - 1)/gamma*,
@@ -211,10 +277,18 @@ fn body_rates_are_damped_by_the_rotor() {
                 let theory = -(r.blades as f64 / 2.0) * cfg.flap_spring * tilt;
                 let hub_damping = hub / 0.1;
                 let tol = if ac == "bo105" { 0.02 } else { 0.05 };
-                assert!((hub_damping / theory - 1.0).abs() < tol, "{ac} {:?} axis {axis}: hub damping {hub_damping:.0} vs theory {theory:.0}", model.mode);
+                assert!(
+                    (hub_damping / theory - 1.0).abs() < tol,
+                    "{ac} {:?} axis {axis}: hub damping {hub_damping:.0} vs theory {theory:.0}",
+                    model.mode
+                );
                 // Hingeless rotors: M_q, L_p of order -1e4 .. -1e5 N m s/rad. Without the gyroscopic
                 // terms the moment would be a fraction of this (or of the wrong sign).
-                assert!(damping < -5e3, "{ac} {:?}: axis {axis} damping {damping} N m s/rad", model.mode);
+                assert!(
+                    damping < -5e3,
+                    "{ac} {:?}: axis {axis} damping {damping} N m s/rad",
+                    model.mode
+                );
             }
         }
     }
@@ -224,7 +298,12 @@ fn body_rates_are_damped_by_the_rotor() {
 fn forward_flight_has_more_inflow_over_the_tail() {
     for ac in ["bo105", "aw09"] {
         let model = virtual_model(ac);
-        let u = Controls { theta0: deg(12.0), theta1s: deg(-4.0), theta0tr: deg(5.0), ..Default::default() };
+        let u = Controls {
+            theta0: deg(12.0),
+            theta1s: deg(-4.0),
+            theta0tr: deg(5.0),
+            ..Default::default()
+        };
         let x0 = model.initial_state(Vec3::new(40.0, 0.0, 0.0), 0.0);
         let x = settle_rotor(&model, &x0, &u, 1.5, 0.002);
         let s = model.slots[0];
@@ -232,13 +311,18 @@ fn forward_flight_has_more_inflow_over_the_tail() {
         // Thrust-only steady Pitt-Peters: lambda1c = (15 pi / 32) tan(chi / 2) lambda0 (Coleman's
         // skewed-wake gradient); the hub moments add a smaller part.
         let r = &model.rotors[0];
-        let hub_velocity = r.to_local * (Vec3::new(40.0, 0.0, 0.0) + Vec3::zeros().cross(&r.position));
+        let hub_velocity =
+            r.to_local * (Vec3::new(40.0, 0.0, 0.0) + Vec3::zeros().cross(&r.position));
         let omega_r = r.omega * r.radius;
         let mu = (hub_velocity.x.powi(2) + hub_velocity.y.powi(2)).sqrt() / omega_r;
         let lambda = x[s.inflow] - hub_velocity.z / omega_r;
         let coleman = 15.0 * PI / 32.0 * (0.5 * mu.atan2(lambda)).tan() * x[s.inflow];
         let ratio = x[s.inflow + 2] / coleman;
-        assert!((ratio - 1.0).abs() < 0.2, "{ac}: lambda1c {} vs skewed-wake estimate {coleman}", x[s.inflow + 2]);
+        assert!(
+            (ratio - 1.0).abs() < 0.2,
+            "{ac}: lambda1c {} vs skewed-wake estimate {coleman}",
+            x[s.inflow + 2]
+        );
     }
 }
 
@@ -248,13 +332,25 @@ fn torque_reaction_yaws_nose_right_and_tail_rotor_opposes_it() {
         let model = virtual_model(ac);
         let (trim, x) = hover_collective(&model, deg(8.0));
         let ev = model.evaluate(&x, &trim);
-        assert!(ev.main_rotor_loads.moment.z > 0.0, "{ac}: main rotor yaw moment {}", ev.main_rotor_loads.moment.z);
-        assert!(ev.tail_rotor_loads.moment.z < 0.0, "{ac}: tail rotor yaw moment {}", ev.tail_rotor_loads.moment.z);
+        assert!(
+            ev.main_rotor_loads.moment.z > 0.0,
+            "{ac}: main rotor yaw moment {}",
+            ev.main_rotor_loads.moment.z
+        );
+        assert!(
+            ev.tail_rotor_loads.moment.z < 0.0,
+            "{ac}: tail rotor yaw moment {}",
+            ev.tail_rotor_loads.moment.z
+        );
         assert!(ev.tail_rotor_loads.force.y > 0.0);
         // The torque reaction equals the shaft torque (power / Omega), projected on body z.
         let q = ev.rotors[0].torque;
         let tilt = load_aircraft(ac).unwrap().main_rotor[0].shaft_tilt_forward;
-        assert!((ev.rotors[0].hub_moment.z - q * tilt.cos()).abs() < 0.02 * q, "{ac}: {} vs {q}", ev.rotors[0].hub_moment.z);
+        assert!(
+            (ev.rotors[0].hub_moment.z - q * tilt.cos()).abs() < 0.02 * q,
+            "{ac}: {} vs {q}",
+            ev.rotors[0].hub_moment.z
+        );
     }
 }
 
@@ -272,7 +368,12 @@ fn clockwise_rotor_is_the_mirror_image() {
     let s = a.slots[0];
     x[s.flap] = deg(3.0);
     x[s.flap + 2] = deg(1.0);
-    let u = Controls { theta0: deg(12.0), theta1s: deg(-3.0), theta1c: deg(1.0), ..Default::default() };
+    let u = Controls {
+        theta0: deg(12.0),
+        theta1s: deg(-3.0),
+        theta1c: deg(1.0),
+        ..Default::default()
+    };
     // Mirror the flight condition in y: v, p, r change sign.
     let mut xm = x.clone();
     for i in [body_index::V, body_index::P, body_index::R] {
@@ -281,8 +382,14 @@ fn clockwise_rotor_is_the_mirror_image() {
     let ra = &a.evaluate(&x, &u).rotors[0];
     let rb = &b.evaluate(&xm, &u).rotors[0];
     let tol = 1e-9 * ra.thrust;
-    assert!((ra.hub_force.x - rb.hub_force.x).abs() < tol && (ra.hub_force.y + rb.hub_force.y).abs() < tol);
+    assert!(
+        (ra.hub_force.x - rb.hub_force.x).abs() < tol
+            && (ra.hub_force.y + rb.hub_force.y).abs() < tol
+    );
     assert!((ra.hub_force.z - rb.hub_force.z).abs() < tol);
-    assert!((ra.hub_moment.x + rb.hub_moment.x).abs() < tol && (ra.hub_moment.y - rb.hub_moment.y).abs() < tol);
+    assert!(
+        (ra.hub_moment.x + rb.hub_moment.x).abs() < tol
+            && (ra.hub_moment.y - rb.hub_moment.y).abs() < tol
+    );
     assert!((ra.hub_moment.z + rb.hub_moment.z).abs() < tol);
 }

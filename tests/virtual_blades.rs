@@ -24,14 +24,26 @@ fn forward_flight_state(model: &Model) -> Vec<f64> {
 }
 
 fn controls() -> Controls {
-    Controls { theta0: deg(13.0), theta1s: deg(-3.0), theta1c: deg(1.0), theta0tr: deg(8.0) }
+    Controls {
+        theta0: deg(13.0),
+        theta1s: deg(-3.0),
+        theta1c: deg(1.0),
+        theta0tr: deg(8.0),
+    }
 }
 
 /// The six main-rotor hub load components (force, moment about the hub), body axes.
 fn hub_loads(model: &Model, x: &[f64], u: &Controls) -> [f64; 6] {
     let ev = model.evaluate(x, u);
     let r = &ev.rotors[0];
-    [r.hub_force.x, r.hub_force.y, r.hub_force.z, r.hub_moment.x, r.hub_moment.y, r.hub_moment.z]
+    [
+        r.hub_force.x,
+        r.hub_force.y,
+        r.hub_force.z,
+        r.hub_moment.x,
+        r.hub_moment.y,
+        r.hub_moment.z,
+    ]
 }
 
 #[test]
@@ -100,21 +112,36 @@ fn real_blade_hub_loads_carry_only_multiples_of_n_per_rev() {
             let h = harmonics(s, n);
             let scale = s.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(thrust);
             for (j, amp) in h.iter().enumerate().take(n).skip(1) {
-                assert!(*amp < 1e-11 * scale, "{ac} {}: {j}/rev amplitude {amp:e} (scale {scale:e})", names[c]);
+                assert!(
+                    *amp < 1e-11 * scale,
+                    "{ac} {}: {j}/rev amplitude {amp:e} (scale {scale:e})",
+                    names[c]
+                );
                 // The N/rev line stands far above the round-off floor in every component.
-                assert!(h[n] > 1e5 * amp.max(1e-13 * scale), "{ac} {}: {n}/rev {:e} vs {j}/rev {amp:e}", names[c], h[n]);
+                assert!(
+                    h[n] > 1e5 * amp.max(1e-13 * scale),
+                    "{ac} {}: {n}/rev {:e} vs {j}/rev {amp:e}",
+                    names[c],
+                    h[n]
+                );
             }
         }
         // A clear N/rev vertical force in forward flight. With only first-harmonic flapping and
         // uniform inflow it is small (measured: 8e-4 of thrust for the Bo105, 5e-5 for the
         // 5-bladed AW09), but it is there and orders of magnitude above round-off.
         let nrev = harmonics(&series[2], n)[n];
-        assert!(nrev > 1e-5 * thrust && nrev < 0.2 * thrust, "{ac}: {n}/rev Fz amplitude {nrev} vs thrust {thrust}");
+        assert!(
+            nrev > 1e-5 * thrust && nrev < 0.2 * thrust,
+            "{ac}: {n}/rev Fz amplitude {nrev} vs thrust {thrust}"
+        );
         // And the virtual-blade loads are free of it (constant, tested above) with a mean close
         // to the real-blade mean.
         let virt = Model::load(ac, 3 * n).unwrap();
         let fz_virtual = hub_loads(&virt, &x, &u)[2].abs();
-        assert!((fz_virtual - thrust).abs() < 0.02 * thrust, "{ac}: virtual Fz {fz_virtual} vs real mean {thrust}");
+        assert!(
+            (fz_virtual - thrust).abs() < 0.02 * thrust,
+            "{ac}: virtual Fz {fz_virtual} vs real mean {thrust}"
+        );
     }
 }
 
@@ -146,12 +173,24 @@ fn equal_blade_counts_reproduce_the_real_blades_at_zero_azimuth() {
         let names = real.state_names();
         for i in 0..a.len() {
             let tol = 1e-10 * (1.0 + a[i].abs());
-            assert!((a[i] - b[i]).abs() < tol, "{ac} {}: real {} vs N_V=N {}", names[i], a[i], b[i]);
+            assert!(
+                (a[i] - b[i]).abs() < tol,
+                "{ac} {}: real {} vs N_V=N {}",
+                names[i],
+                a[i],
+                b[i]
+            );
         }
         // Away from psi_r = 0 the real blades move on, the virtual ones do not.
         x[s.azimuth] = 0.3;
-        assert_eq!(virt.derivatives(&x, &u)[s.flap_rate..s.inflow], b[s.flap_rate..s.inflow]);
-        assert_ne!(real.derivatives(&x, &u)[s.flap_rate..s.inflow], a[s.flap_rate..s.inflow]);
+        assert_eq!(
+            virt.derivatives(&x, &u)[s.flap_rate..s.inflow],
+            b[s.flap_rate..s.inflow]
+        );
+        assert_ne!(
+            real.derivatives(&x, &u)[s.flap_rate..s.inflow],
+            a[s.flap_rate..s.inflow]
+        );
     }
 }
 
@@ -160,7 +199,10 @@ fn fewer_virtual_than_real_blades_is_a_clear_error() {
     for (ac, n) in [("bo105", 4), ("aw09", 5)] {
         for n_v in 1..n {
             let err = Model::load(ac, n_v).unwrap_err().to_string();
-            assert!(err.contains(&format!("N_V = {n_v}")) && err.contains(&format!("{n}-bladed")), "{err}");
+            assert!(
+                err.contains(&format!("N_V = {n_v}")) && err.contains(&format!("{n}-bladed")),
+                "{err}"
+            );
         }
     }
 }

@@ -51,7 +51,11 @@ pub fn hover_collective(model: &Model, theta0tr: f64) -> (Controls, Vec<f64>) {
     let x0 = model.initial_state(rotorcraft::physics::frames::Vec3::zeros(), 0.0);
     let dt = settle_step(model);
     let thrust_error = |th: f64, x: &[f64]| {
-        let u = Controls { theta0: th, theta0tr, ..Default::default() };
+        let u = Controls {
+            theta0: th,
+            theta0tr,
+            ..Default::default()
+        };
         let xs = settle_rotor(model, x, &u, 1.0, dt);
         (model.outputs(&xs, &u).thrust - weight, xs)
     };
@@ -70,7 +74,14 @@ pub fn hover_collective(model: &Model, theta0tr: f64) -> (Controls, Vec<f64>) {
             break;
         }
     }
-    (Controls { theta0: b, theta0tr, ..Default::default() }, xb)
+    (
+        Controls {
+            theta0: b,
+            theta0tr,
+            ..Default::default()
+        },
+        xb,
+    )
 }
 
 /// A settling step: 2 deg of azimuth for real blades, 2 ms for virtual ones.
