@@ -18,8 +18,10 @@ fn forward_flight_state(model: &Model) -> Vec<f64> {
     x[11] = -500.0;
     let s = &model.slots[0];
     x[s.flap] = deg(3.0);
-    x[s.flap + 1] = deg(-0.5);
-    x[s.flap + 2] = deg(1.5);
+    if s.blades >= 3 {
+        x[s.flap + 1] = deg(-0.5);
+        x[s.flap + 2] = deg(1.5);
+    }
     x
 }
 
@@ -98,7 +100,8 @@ fn real_blade_hub_loads_carry_only_multiples_of_n_per_rev() {
         let u = controls();
         let mut x = forward_flight_state(&model);
         let az = model.slots[0].azimuth;
-        let samples = 360;
+        // A multiple of N, so that aliases of the kN/rev lines fall on multiples of N too.
+        let samples = 90 * n;
         let mut series = vec![Vec::with_capacity(samples); 6];
         for i in 0..samples {
             x[az] = TAU * i as f64 / samples as f64;
@@ -216,4 +219,67 @@ fn switching_mode_keeps_the_state_layout() {
     assert_eq!(model.state_names(), names);
     assert_eq!(model.derivatives(&x, &controls()).len(), x.len());
     assert!(model.set_mode(BladeMode::Virtual(3)).is_err());
+}
+
+/// The Bo105 rotor with another blade count (same blade, so solidity changes with N).
+fn with_blades(n: usize) -> rotorcraft::AircraftConfig {
+    let mut cfg = rotorcraft::physics::config::load_aircraft("bo105").unwrap();
+    cfg.main_rotor[0].blades = n;
+    cfg
+}
+
+#[test]
+fn any_blade_count_odd_or_even_obeys_the_virtual_blade_properties() {
+    for n in 2..=7 {
+        let cfg = with_blades(n);
+        let real = Model::new(&cfg, BladeMode::Real).unwrap();
+        let u = controls();
+        let mut x = forward_flight_state(&real);
+        let s = real.slots[0];
+        // Rates of the non-rotating coordinates only (beta0, and beta1s, beta1c when N >= 3).
+        for i in 0..n.min(3) {
+            x[s.flap_rate + i] = 0.03 * (i as f64 - 1.0);
+        }
+        if n == 2 {
+            x[s.flap_rate + 1] = 0.0;
+        }
+        // N_V = N reproduces the real blades at psi_r = 0.
+        let same = Model::new(&cfg, BladeMode::Virtual(n)).unwrap();
+        let (a, b) = (real.derivatives(&x, &u), same.derivatives(&x, &u));
+        for i in 0..a.len() {
+            assert!(
+                (a[i] - b[i]).abs() < 1e-10 * (1.0 + a[i].abs()),
+                "N={n} state {i}: {} vs {}",
+                a[i],
+                b[i]
+            );
+        }
+        // Real blades: only multiples of N per rev in the hub loads.
+        // A multiple of N, so that aliases of the kN/rev lines fall on multiples of N too.
+        let samples = 90 * n;
+        let mut fz = Vec::new();
+        let mut mx = Vec::new();
+        for i in 0..samples {
+            x[s.azimuth] = TAU * i as f64 / samples as f64;
+            let l = hub_loads(&real, &x, &u);
+            fz.push(l[2]);
+            mx.push(l[3]);
+        }
+        for series in [&fz, &mx] {
+            let h = harmonics(series, n);
+            let scale = fz.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (j, amp) in h.iter().enumerate().take(n).skip(1) {
+                assert!(*amp < 1e-11 * scale, "N={n}: {j}/rev amplitude {amp:e}");
+            }
+            assert!(h[n] > 1e5 * 1e-13 * scale, "N={n}: no {n}/rev line");
+        }
+        // Virtual blades, any N_V >= N: time-invariant hub loads.
+        for n_v in [n + 1, 2 * n + 1, 3 * n] {
+            let virt = Model::new(&cfg, BladeMode::Virtual(n_v)).unwrap();
+            x[s.azimuth] = 0.0;
+            let reference = hub_loads(&virt, &x, &u);
+            x[s.azimuth] = 2.1;
+            assert_eq!(hub_loads(&virt, &x, &u), reference, "N={n} N_V={n_v}");
+        }
+    }
 }
