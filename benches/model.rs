@@ -1,1 +1,126 @@
-fn main() {}
+//! Criterion benchmark of the model: cost of one f evaluation and of one simulated second, for
+//! both built-in aircraft in real-blade mode (N_V = 0) and with N_V = N, 2N, 3N virtual blades.
+//!
+//! `cargo bench --bench model` (or `cargo xtask bench`). Groups:
+//! - `f_eval/<aircraft>`: one `Model::derivatives(x, u)` at a 40 m/s forward-flight state;
+//! - `simulate_1s/<aircraft>`: one simulated second with `integrator::simulate` at the default
+//!   step of each mode (see [`default_step`]).
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion, SamplingMode};
+use rotorcraft::physics::frames::Vec3;
+use rotorcraft::physics::integrator::{real_blade_step, simulate};
+use rotorcraft::physics::model::body_index;
+use rotorcraft::{Controls, Model};
+use std::time::Duration;
+
+const AIRCRAFT: &[&str] = &["bo105", "aw09"];
+
+/// Fixed step of the virtual-blade runs, s. Virtual blades sit at fixed azimuths, so the model
+/// is time-invariant and the step need not resolve the revolution. It is limited by the fastest
+/// rotor dynamics instead: the advancing flap mode at (lambda_beta + 1) Omega ~ 94 rad/s for the
+/// Bo105 (~81 rad/s for the AW09), i.e. |lambda| dt ~ 0.47, well inside RK4's stability limit
+/// (|lambda| dt ~ 2.8 on the imaginary axis) and accurate enough for the flap modes.
+const VIRTUAL_STEP: f64 = 0.005;
+
+/// Real blades resolve the revolution: 5 deg of azimuth per step.
+const REAL_STEP_DEG: f64 = 5.0;
+
+/// The blade modes of one aircraft: (bench id, N_V).
+fn modes(blades: usize) -> Vec<(String, usize)> {
+    let mut m = vec![("real".to_string(), 0)];
+    for k in 1..=3 {
+        m.push((format!("NV={}", k * blades), k * blades));
+    }
+    m
+}
+
+fn load(aircraft: &str, n_v: usize) -> Model {
+    Model::load(aircraft, n_v)
+        .unwrap_or_else(|e| panic!("cannot build {aircraft} with N_V = {n_v}: {e}"))
+}
+
+fn blades(aircraft: &str) -> usize {
+    load(aircraft, 0).rotors[0].blades
+}
+
+/// The integration step each mode runs at by default.
+fn default_step(model: &Model) -> f64 {
+    if model.mode.n_v() == 0 {
+        real_blade_step(model, REAL_STEP_DEG)
+    } else {
+        VIRTUAL_STEP
+    }
+}
+
+/// Forward flight: u = 40 m/s (body), momentum inflow from `initial_state`, small non-zero
+/// flapping and flap rates, rotor azimuth off zero (matters for real blades only).
+fn forward_flight_state(model: &Model) -> Vec<f64> {
+    let mut x = model.initial_state(Vec3::new(40.0, 0.0, 0.0), 500.0);
+    for s in &model.slots {
+        let b = [0.04, 0.01, -0.02, 0.003, -0.002];
+        for (i, v) in b.iter().take(s.blades).enumerate() {
+            x[s.flap + i] = *v;
+            x[s.flap_rate + i] = 0.1 * v;
+        }
+        x[s.azimuth] = 0.3;
+    }
+    x[body_index::THETA] = -0.03;
+    x
+}
+
+fn forward_flight_controls() -> Controls {
+    Controls {
+        theta0: 0.2,
+        theta1s: -0.03,
+        theta1c: 0.0,
+        theta0tr: 0.1,
+    }
+}
+
+fn f_eval(c: &mut Criterion) {
+    for aircraft in AIRCRAFT {
+        let mut group = c.benchmark_group(format!("f_eval/{aircraft}"));
+        for (id, n_v) in modes(blades(aircraft)) {
+            let model = load(aircraft, n_v);
+            let x = forward_flight_state(&model);
+            let u = forward_flight_controls();
+            group.bench_function(id, |b| {
+                b.iter(|| black_box(&model).derivatives(black_box(&x), black_box(&u)))
+            });
+        }
+        group.finish();
+    }
+}
+
+fn simulate_1s(c: &mut Criterion) {
+    for aircraft in AIRCRAFT {
+        let mut group = c.benchmark_group(format!("simulate_1s/{aircraft}"));
+        // Each iteration is milliseconds to tens of milliseconds: few flat samples suffice and
+        // keep the whole bench within a few minutes on a small machine.
+        group
+            .sample_size(10)
+            .sampling_mode(SamplingMode::Flat)
+            .warm_up_time(Duration::from_millis(500))
+            .measurement_time(Duration::from_secs(2));
+        for (id, n_v) in modes(blades(aircraft)) {
+            let model = load(aircraft, n_v);
+            let x0 = forward_flight_state(&model);
+            let u = forward_flight_controls();
+            let dt = default_step(&model);
+            // One run outside the timing so a divergence fails loudly instead of being timed.
+            if let Err(e) = simulate(&model, &x0, 1.0, dt, |_| u) {
+                panic!("{aircraft} {id}: {e}");
+            }
+            group.bench_function(id, |b| {
+                b.iter(|| {
+                    simulate(black_box(&model), black_box(&x0), 1.0, dt, |_| u)
+                        .map(|t| t.states.len())
+                })
+            });
+        }
+        group.finish();
+    }
+}
+
+criterion_group!(benches, f_eval, simulate_1s);
+criterion_main!(benches);

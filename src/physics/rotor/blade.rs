@@ -215,13 +215,15 @@ pub fn blade_loads(
     }
 }
 
-/// Gauss-Legendre nodes and weights on [-1, 1] (Newton iteration on P_n; exact to round-off).
+/// Gauss-Legendre nodes and weights on [-1, 1], n >= 1 (Newton iteration on P_n; exact to
+/// round-off).
 pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
         let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
         let mut dp = 1.0;
         for _ in 0..100 {
+            // Recurrence: p1 = P_n(x), p0 = P_{n-1}(x).
             let (mut p0, mut p1) = (1.0, x);
             for k in 2..=n {
                 let kf = k as f64;
@@ -229,16 +231,8 @@ pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
                 p0 = p1;
                 p1 = p2;
             }
-            let pn = if n == 0 {
-                1.0
-            } else if n == 1 {
-                x
-            } else {
-                p1
-            };
-            let pn1 = if n == 1 { 1.0 } else { p0 };
-            dp = n as f64 * (x * pn - pn1) / (x * x - 1.0);
-            let dx = pn / dp;
+            dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+            let dx = p1 / dp;
             x -= dx;
             if dx.abs() < 1e-16 {
                 break;
@@ -255,7 +249,7 @@ mod tests {
 
     #[test]
     fn gauss_legendre_integrates_polynomials_exactly() {
-        for n in 2..=12 {
+        for n in 1..=12 {
             let pts = gauss_legendre(n);
             let sum_w: f64 = pts.iter().map(|p| p.1).sum();
             assert!((sum_w - 2.0).abs() < 1e-13, "n={n}");
