@@ -102,7 +102,7 @@ fn real_blade_hub_loads_carry_only_multiples_of_n_per_rev() {
         let az = model.slots[0].azimuth;
         // A multiple of N, so that aliases of the kN/rev lines fall on multiples of N too.
         let samples = 90 * n;
-        let mut series = vec![Vec::with_capacity(samples); 6];
+        let mut series: Vec<Vec<f64>> = (0..6).map(|_| Vec::with_capacity(samples)).collect();
         for i in 0..samples {
             x[az] = TAU * i as f64 / samples as f64;
             for (c, v) in hub_loads(&model, &x, &u).iter().enumerate() {

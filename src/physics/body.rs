@@ -91,7 +91,7 @@ mod tests {
         let r = b.rates(
             Vec3::zeros(),
             Vec3::zeros(),
-            Vec3::new(0.0, 0.5236, 0.0),
+            Vec3::new(0.0, std::f64::consts::FRAC_PI_6, 0.0),
             Vec3::zeros(),
             Vec3::zeros(),
             9.81,

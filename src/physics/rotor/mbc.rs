@@ -93,7 +93,7 @@ pub fn mbc_row(
         ddm[is] = -jf * jf * s;
         ddm[ic] = -jf * jf * c;
     }
-    if n % 2 == 0 {
+    if n.is_multiple_of(2) {
         m[n - 1] = differential;
         dm[n - 1] = 0.0;
         ddm[n - 1] = 0.0;
@@ -142,7 +142,7 @@ impl BladeSet {
         // Equally spaced real blades: M^-1 = (1/N) diag(1, 2, ..., 2, 1) M^T exactly.
         let mut pinv = set.m.transpose();
         for i in 0..n {
-            let weight = if i == 0 || (n % 2 == 0 && i == n - 1) {
+            let weight = if i == 0 || (n.is_multiple_of(2) && i == n - 1) {
                 1.0
             } else {
                 2.0
@@ -185,7 +185,7 @@ pub fn coordinate_names(n: usize) -> Vec<String> {
         names.push(format!("beta{j}s"));
         names.push(format!("beta{j}c"));
     }
-    if n % 2 == 0 {
+    if n.is_multiple_of(2) {
         names.push("betad".to_string());
     }
     names
