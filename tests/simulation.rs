@@ -108,3 +108,43 @@ fn non_finite_start_is_a_named_error() {
     .to_string();
     assert!(err.contains("step"), "{err}");
 }
+
+#[test]
+fn default_steps_are_converged() {
+    // Virtual blades at 5 ms and real blades at 5 deg of azimuth against ten times finer steps,
+    // over 2 s after a 1 deg lateral cyclic step.
+    for ac in ["bo105", "aw09"] {
+        let n = Model::load(ac, 0).unwrap().rotors[0].blades;
+        for n_v in [0, 2 * n] {
+            let model = Model::load(ac, n_v).unwrap();
+            let (u, x0) = near_hover(&model);
+            let step = Controls {
+                theta1c: u.theta1c + deg(1.0),
+                ..u
+            };
+            let dt = if n_v == 0 {
+                real_blade_step(&model, 5.0)
+            } else {
+                0.005
+            };
+            let coarse = simulate(&model, &x0, 2.0, dt, |_| step).unwrap();
+            let fine = simulate(&model, &x0, 2.0, dt / 10.0, |_| step).unwrap();
+            let (a, b) = (coarse.states.last().unwrap(), fine.states.last().unwrap());
+            for i in [
+                body_index::P,
+                body_index::Q,
+                body_index::R,
+                body_index::PHI,
+                body_index::THETA,
+            ] {
+                let scale = fine.states.iter().fold(0.0f64, |m, x| m.max(x[i].abs()));
+                assert!(
+                    (a[i] - b[i]).abs() < 1e-3 * scale,
+                    "{ac} N_V={n_v} state {i}: {} vs {}",
+                    a[i],
+                    b[i]
+                );
+            }
+        }
+    }
+}
