@@ -12,7 +12,7 @@
 
 use rotorcraft::physics::config::BUILTIN_AIRCRAFT;
 use rotorcraft::physics::frames::Vec3;
-use rotorcraft::physics::integrator::{real_blade_step, simulate};
+use rotorcraft::physics::integrator::{real_blade_step, rk4_step_with, simulate};
 use rotorcraft::physics::model::body_index;
 use rotorcraft::{Controls, Model};
 use std::error::Error;
@@ -213,32 +213,15 @@ struct Settled {
     last_rev: Vec<Vec<f64>>,
 }
 
-/// f with the body held fixed: body-state derivatives zeroed, rotor and inflow free.
-fn rotor_only_derivatives(model: &Model, x: &[f64], u: &Controls) -> Vec<f64> {
-    let mut d = model.derivatives(x, u);
-    d[..body_index::COUNT].fill(0.0);
-    d
-}
-
 /// Integrate only the rotor and inflow states (RK4) for `duration`, body held at its state.
 fn settle_rotor(model: &Model, x: &[f64], u: &Controls, duration: f64, dt: f64) -> Result<Settled> {
-    let n = x.len();
     let steps = (duration / dt).round() as usize;
     let omega = model.rotors.iter().map(|r| r.omega).fold(0.0, f64::max);
     let rev_steps = ((std::f64::consts::TAU / omega / dt).round() as usize).clamp(1, steps.max(1));
     let mut x = x.to_vec();
     let mut last_rev = Vec::with_capacity(rev_steps);
     for i in 0..steps {
-        let k1 = rotor_only_derivatives(model, &x, u);
-        let a: Vec<f64> = (0..n).map(|j| x[j] + 0.5 * dt * k1[j]).collect();
-        let k2 = rotor_only_derivatives(model, &a, u);
-        let b: Vec<f64> = (0..n).map(|j| x[j] + 0.5 * dt * k2[j]).collect();
-        let k3 = rotor_only_derivatives(model, &b, u);
-        let c: Vec<f64> = (0..n).map(|j| x[j] + dt * k3[j]).collect();
-        let k4 = rotor_only_derivatives(model, &c, u);
-        for j in 0..n {
-            x[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-        }
+        x = rk4_step_with(&x, dt, |x| model.derivatives_body_fixed(x, u));
         if let Some(j) = x.iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "rotor settling diverged at t = {:.4} s: state '{}' is not finite",

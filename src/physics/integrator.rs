@@ -7,24 +7,41 @@ use crate::physics::model::{Controls, Model, ModelError};
 
 /// One RK4 step of x_dot = f(x, u) with `u` held over the step.
 pub fn rk4_step(model: &Model, x: &[f64], u: &Controls, dt: f64) -> Vec<f64> {
+    rk4_step_with(x, dt, |x| model.derivatives(x, u))
+}
+
+/// One RK4 step of x_dot = f(x) for any derivative function `f`.
+pub fn rk4_step_with(x: &[f64], dt: f64, f: impl Fn(&[f64]) -> Vec<f64>) -> Vec<f64> {
     let n = x.len();
-    let k1 = model.derivatives(x, u);
+    let k1 = f(x);
     let mut tmp = vec![0.0; n];
     for i in 0..n {
         tmp[i] = x[i] + 0.5 * dt * k1[i];
     }
-    let k2 = model.derivatives(&tmp, u);
+    let k2 = f(&tmp);
     for i in 0..n {
         tmp[i] = x[i] + 0.5 * dt * k2[i];
     }
-    let k3 = model.derivatives(&tmp, u);
+    let k3 = f(&tmp);
     for i in 0..n {
         tmp[i] = x[i] + dt * k3[i];
     }
-    let k4 = model.derivatives(&tmp, u);
+    let k4 = f(&tmp);
     (0..n)
         .map(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
         .collect()
+}
+
+/// Integrate only the rotor and inflow states for `duration` (s) with the body held at its
+/// state in `x` ([`Model::derivatives_body_fixed`]), step `dt`: settles the rotor at a frozen
+/// flight condition, e.g. before a run or as a trim start.
+pub fn settle_rotor(model: &Model, x: &[f64], u: &Controls, duration: f64, dt: f64) -> Vec<f64> {
+    let steps = (duration / dt).round() as usize;
+    let mut x = x.to_vec();
+    for _ in 0..steps {
+        x = rk4_step_with(&x, dt, |x| model.derivatives_body_fixed(x, u));
+    }
+    x
 }
 
 /// The step that advances the fastest main rotor by `degrees` of azimuth, s.

@@ -340,6 +340,14 @@ impl Model {
         self.evaluate(x, u).x_dot
     }
 
+    /// f with the body held fixed: the body-state derivatives are zero, the rotor flapping,
+    /// inflow and azimuth evolve at the frozen flight condition of `x`.
+    pub fn derivatives_body_fixed(&self, x: &[f64], u: &Controls) -> Vec<f64> {
+        let mut d = self.derivatives(x, u);
+        d[..body_index::COUNT].fill(0.0);
+        d
+    }
+
     /// f and all intermediate loads in one pass.
     pub fn evaluate(&self, x: &[f64], u: &Controls) -> Evaluation {
         use body_index::*;
