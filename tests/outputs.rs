@@ -104,3 +104,17 @@ fn f_is_pure() {
     assert_eq!(a, model.derivatives(&x, &u));
     assert_eq!(a, model.clone().derivatives(&x, &u));
 }
+
+#[test]
+fn an_unvalidated_singular_inertia_is_an_error_not_a_panic() {
+    let mut cfg = rotorcraft::physics::config::load_aircraft("bo105").unwrap();
+    cfg.mass.iyy = 0.0;
+    let err = Model::new(&cfg, rotorcraft::BladeMode::Real)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("bo105") && err.contains("inertia"), "{err}");
+    assert!(Model::load("no-such-aircraft", 8)
+        .unwrap_err()
+        .to_string()
+        .contains("unknown aircraft"));
+}

@@ -23,16 +23,15 @@ pub struct BodyRates {
 }
 
 impl RigidBody {
-    pub fn new(mass: f64, ixx: f64, iyy: f64, izz: f64, ixz: f64) -> RigidBody {
+    /// None if the inertia tensor is singular (Iyy = 0 or Ixx Izz = Ixz^2).
+    pub fn new(mass: f64, ixx: f64, iyy: f64, izz: f64, ixz: f64) -> Option<RigidBody> {
         let inertia = Mat3::new(ixx, 0.0, -ixz, 0.0, iyy, 0.0, -ixz, 0.0, izz);
-        let inertia_inv = inertia
-            .try_inverse()
-            .expect("validated configuration: Ixx Izz > Ixz^2");
-        RigidBody {
+        let inertia_inv = inertia.try_inverse()?;
+        Some(RigidBody {
             mass,
             inertia,
             inertia_inv,
-        }
+        })
     }
 
     /// Rates for body velocity `v`, body rate `omega`, Euler angles (phi, theta, psi), the
@@ -72,7 +71,7 @@ mod tests {
     use super::*;
 
     fn bo105() -> RigidBody {
-        RigidBody::new(2200.0, 1433.0, 4973.0, 4099.0, 660.0)
+        RigidBody::new(2200.0, 1433.0, 4973.0, 4099.0, 660.0).unwrap()
     }
 
     #[test]

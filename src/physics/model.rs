@@ -236,6 +236,12 @@ impl Model {
             surfaces.push(Surface::new(s, SurfaceKind::Vertical));
         }
         let m = &config.mass;
+        let body = RigidBody::new(m.mass, m.ixx, m.iyy, m.izz, m.ixz).ok_or_else(|| {
+            ModelError::BadInput(format!(
+                "aircraft '{}': the inertia tensor is singular",
+                config.name
+            ))
+        })?;
         Ok(Model {
             config: config.clone(),
             mode,
@@ -243,7 +249,7 @@ impl Model {
             tail_rotor: config.tail_rotor.as_ref().map(TailRotor::new),
             fuselage: Fuselage::new(&config.fuselage),
             surfaces,
-            body: RigidBody::new(m.mass, m.ixx, m.iyy, m.izz, m.ixz),
+            body,
             slots,
             n_states: next,
             gravity: G0,
