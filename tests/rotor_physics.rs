@@ -393,3 +393,35 @@ fn clockwise_rotor_is_the_mirror_image() {
     );
     assert!((ra.hub_moment.z + rb.hub_moment.z).abs() < tol);
 }
+
+#[test]
+fn forward_flight_flaps_the_disc_back_and_towards_the_advancing_side() {
+    // Without cyclic, the advancing blade's extra lift flaps the disc back (beta1c < 0), more so at
+    // higher speed; coning and the longitudinal inflow gradient tilt it down on the advancing
+    // (starboard) side: beta1s < 0 (the "transverse flow" roll to the advancing side).
+    for ac in ["bo105", "aw09"] {
+        let model = virtual_model(ac);
+        let u = Controls {
+            theta0: deg(12.0),
+            ..Default::default()
+        };
+        let mut previous_beta1c = 0.0;
+        for speed in [20.0, 40.0, 60.0] {
+            let x0 = model.initial_state(Vec3::new(speed, 0.0, 0.0), 0.0);
+            let x = settle_rotor(&model, &x0, &u, 1.5, 0.002);
+            let y = model.outputs(&x, &u);
+            let r = &y.rotors[0];
+            assert!(
+                r.beta1c < previous_beta1c,
+                "{ac} at {speed} m/s: beta1c {} deg",
+                r.beta1c.to_degrees()
+            );
+            assert!(
+                r.beta1s < 0.0,
+                "{ac} at {speed} m/s: beta1s {} deg",
+                r.beta1s.to_degrees()
+            );
+            previous_beta1c = r.beta1c;
+        }
+    }
+}
