@@ -4,7 +4,7 @@
 mod common;
 
 use common::{deg, hover_collective};
-use rotorcraft::physics::integrator::{real_blade_step, simulate};
+use rotorcraft::physics::integrator::{dormand_prince, real_blade_step, simulate, Tolerance};
 use rotorcraft::physics::model::body_index;
 use rotorcraft::{Controls, Model};
 
@@ -111,8 +111,8 @@ fn non_finite_start_is_a_named_error() {
 
 #[test]
 fn default_steps_are_converged() {
-    // Virtual blades at 5 ms and real blades at 5 deg of azimuth against ten times finer steps,
-    // over 2 s after a 1 deg lateral cyclic step.
+    // Virtual blades at 5 ms and real blades at 5 deg of azimuth against ten times finer steps
+    // and an adaptive Dormand-Prince reference, over 2 s after a 1 deg lateral cyclic step.
     for ac in ["bo105", "aw09"] {
         let n = Model::load(ac, 0).unwrap().rotors[0].blades;
         for n_v in [0, 2 * n] {
@@ -129,6 +129,12 @@ fn default_steps_are_converged() {
             };
             let coarse = simulate(&model, &x0, 2.0, dt, |_| step).unwrap();
             let fine = simulate(&model, &x0, 2.0, dt / 10.0, |_| step).unwrap();
+            let tol = Tolerance {
+                relative: 1e-9,
+                absolute: 1e-10,
+            };
+            let (reference, _) =
+                dormand_prince(&x0, 2.0, tol, |x| model.derivatives(x, &step)).unwrap();
             let (a, b) = (coarse.states.last().unwrap(), fine.states.last().unwrap());
             for i in [
                 body_index::P,
@@ -138,6 +144,13 @@ fn default_steps_are_converged() {
                 body_index::THETA,
             ] {
                 let scale = fine.states.iter().fold(0.0f64, |m, x| m.max(x[i].abs()));
+                // The fine RK4 run is itself converged: it matches the adaptive reference.
+                assert!(
+                    (b[i] - reference[i]).abs() < 1e-6 * scale,
+                    "{ac} N_V={n_v} state {i}: fine {} vs reference {}",
+                    b[i],
+                    reference[i]
+                );
                 assert!(
                     (a[i] - b[i]).abs() < 1e-3 * scale,
                     "{ac} N_V={n_v} state {i}: {} vs {}",
@@ -147,4 +160,15 @@ fn default_steps_are_converged() {
             }
         }
     }
+}
+
+#[test]
+fn simulation_ends_exactly_at_the_requested_time() {
+    let model = Model::load("aw09", 5).unwrap();
+    let x0 = model.initial_state(Default::default(), 0.0);
+    let run = simulate(&model, &x0, 0.0123, 0.005, |_| Controls::default()).unwrap();
+    assert_eq!(run.times.len(), 4);
+    assert!((run.times[2] - 0.01).abs() < 1e-15 && run.times[3] == 0.0123);
+    let err = simulate(&model, &x0, f64::NAN, 0.005, |_| Controls::default()).unwrap_err();
+    assert!(err.to_string().contains("duration"));
 }

@@ -60,7 +60,8 @@ pub struct Trajectory {
 }
 
 /// Simulate from `x0` over [0, duration] with fixed step `dt` and controls `u(t)` (held constant
-/// over each step, sampled at its start). Stops with an error naming the state and time if the
+/// over each step, sampled at its start). The run ends exactly at `duration`: when `dt` does not
+/// divide it, the last step is shorter. Stops with an error naming the state and time if the
 /// state stops being finite.
 pub fn simulate(
     model: &Model,
@@ -74,8 +75,16 @@ pub fn simulate(
             "integration step must be positive and finite, got {dt}"
         )));
     }
+    if !(duration >= 0.0 && duration.is_finite()) {
+        return Err(ModelError::BadInput(format!(
+            "simulation duration must be non-negative and finite, got {duration}"
+        )));
+    }
     model.check_inputs(x0, &controls(0.0))?;
-    let steps = (duration / dt).round() as usize;
+    // Steps of dt, with a last partial step unless dt divides duration (to round-off).
+    let full = (duration / dt + 1e-9).floor() as usize;
+    let rest = duration - full as f64 * dt;
+    let steps = full + usize::from(rest > 1e-9 * dt);
     let mut traj = Trajectory {
         step: dt,
         times: Vec::with_capacity(steps + 1),
@@ -86,17 +95,154 @@ pub fn simulate(
     let mut x = x0.to_vec();
     for i in 0..steps {
         let t = i as f64 * dt;
+        let h = if i < full { dt } else { rest };
         let u = controls(t);
-        x = rk4_step(model, &x, &u, dt);
+        x = rk4_step(model, &x, &u, h);
+        let t_next = if i + 1 == steps { duration } else { t + h };
         if let Some(j) = x.iter().position(|v| !v.is_finite()) {
             return Err(ModelError::BadInput(format!(
-                "simulation diverged at t = {:.4} s: state '{}' is not finite",
-                t + dt,
+                "simulation diverged at t = {t_next:.4} s: state '{}' is not finite",
                 model.state_names()[j]
             )));
         }
-        traj.times.push(t + dt);
+        traj.times.push(t_next);
         traj.states.push(x.clone());
     }
     Ok(traj)
+}
+
+/// Tolerances of the adaptive reference integrator.
+#[derive(Debug, Clone, Copy)]
+pub struct Tolerance {
+    pub relative: f64,
+    pub absolute: f64,
+}
+
+/// Adaptive Dormand-Prince 5(4) integration of x_dot = f(x) from `x0` over [0, duration], for
+/// accuracy references (not for real time). Returns the state at `duration` and the number of
+/// accepted steps. Errors if the step collapses below 1e-12 s or the state stops being finite.
+pub fn dormand_prince(
+    x0: &[f64],
+    duration: f64,
+    tol: Tolerance,
+    f: impl Fn(&[f64]) -> Vec<f64>,
+) -> Result<(Vec<f64>, usize), ModelError> {
+    // Autonomous system: the stage nodes c_i are not needed.
+    const A: [[f64; 6]; 7] = [
+        [0.0; 6],
+        [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+        [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+        [
+            19372.0 / 6561.0,
+            -25360.0 / 2187.0,
+            64448.0 / 6561.0,
+            -212.0 / 729.0,
+            0.0,
+            0.0,
+        ],
+        [
+            9017.0 / 3168.0,
+            -355.0 / 33.0,
+            46732.0 / 5247.0,
+            49.0 / 176.0,
+            -5103.0 / 18656.0,
+            0.0,
+        ],
+        [
+            35.0 / 384.0,
+            0.0,
+            500.0 / 1113.0,
+            125.0 / 192.0,
+            -2187.0 / 6784.0,
+            11.0 / 84.0,
+        ],
+    ];
+    // Fifth-order weights are the last row of A; the embedded fourth-order ones:
+    const E4: [f64; 7] = [
+        5179.0 / 57600.0,
+        0.0,
+        7571.0 / 16695.0,
+        393.0 / 640.0,
+        -92097.0 / 339200.0,
+        187.0 / 2100.0,
+        1.0 / 40.0,
+    ];
+    let n = x0.len();
+    let mut x = x0.to_vec();
+    let mut t = 0.0;
+    let mut h = (duration / 100.0).min(1e-3);
+    let mut accepted = 0;
+    let mut k: Vec<Vec<f64>> = vec![f(&x)];
+    while t < duration {
+        h = h.min(duration - t);
+        if h < 1e-12 {
+            return Err(ModelError::BadInput(format!(
+                "adaptive integration step collapsed at t = {t:.6} s"
+            )));
+        }
+        k.truncate(1);
+        let mut stage = vec![0.0; n];
+        for s in 1..7 {
+            for i in 0..n {
+                stage[i] = x[i] + h * (0..s).map(|j| A[s][j] * k[j][i]).sum::<f64>();
+            }
+            k.push(f(&stage));
+        }
+        // stage now holds the fifth-order solution (FSAL: k[6] = f(x_new)).
+        let mut err = 0.0f64;
+        for i in 0..n {
+            let x4 = x[i] + h * (0..7).map(|j| E4[j] * k[j][i]).sum::<f64>();
+            let scale = tol.absolute + tol.relative * x[i].abs().max(stage[i].abs());
+            err = err.max(((stage[i] - x4) / scale).abs());
+        }
+        if !err.is_finite() {
+            return Err(ModelError::BadInput(format!(
+                "adaptive integration diverged at t = {t:.6} s"
+            )));
+        }
+        if err <= 1.0 {
+            t += h;
+            x.copy_from_slice(&stage);
+            let last = k.pop().expect("seven stages");
+            k[0] = last;
+            accepted += 1;
+        }
+        h *= (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0);
+    }
+    Ok((x, accepted))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dormand_prince_integrates_an_oscillator_to_tolerance() {
+        // x'' = -w^2 x: x = cos(w t).
+        let w = 7.0;
+        let tol = Tolerance {
+            relative: 1e-10,
+            absolute: 1e-12,
+        };
+        let (x, steps) =
+            dormand_prince(&[1.0, 0.0], 3.0, tol, |x| vec![x[1], -w * w * x[0]]).unwrap();
+        assert!((x[0] - (w * 3.0).cos()).abs() < 1e-8, "{x:?}");
+        assert!((x[1] + w * (w * 3.0).sin()).abs() < 1e-7);
+        assert!(steps > 10);
+    }
+
+    #[test]
+    fn rk4_is_fourth_order() {
+        let f = |x: &[f64]| vec![-2.0 * x[0]];
+        let run = |dt: f64| {
+            let mut x = vec![1.0];
+            for _ in 0..(1.0 / dt).round() as usize {
+                x = rk4_step_with(&x, dt, f);
+            }
+            (x[0] - (-2.0f64).exp()).abs()
+        };
+        let ratio = run(0.1) / run(0.05);
+        assert!((ratio - 16.0).abs() < 1.5, "error ratio {ratio}");
+    }
 }
