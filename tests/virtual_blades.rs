@@ -283,3 +283,75 @@ fn any_blade_count_odd_or_even_obeys_the_virtual_blade_properties() {
         }
     }
 }
+
+#[test]
+fn virtual_blades_converge_to_the_azimuth_averaged_real_blades() {
+    // The virtual-blade sum (N/N_V) sum_k F(psi_k) is the trapezoidal rule for N times the azimuth
+    // average of one blade's load, which is also the mean of the real-blade loads over psi_r:
+    // the error must fall as N_V grows. (Algebraically, not spectrally: the reverse-flow region
+    // at the root of the retreating blade makes the one-blade load a non-smooth function of psi.
+    // Measured, Bo105: 8e-4, 7e-5, 2e-5, 4e-6 of the largest load for N_V = N, 2N, 3N, 6N.)
+    for ac in AIRCRAFT {
+        let real = Model::load(ac, 0).unwrap();
+        let n = real.rotors[0].blades;
+        let u = controls();
+        let mut x = forward_flight_state(&real);
+        let az = real.slots[0].azimuth;
+        let samples = 720;
+        let mut mean = [0.0; 6];
+        for i in 0..samples {
+            x[az] = TAU * i as f64 / samples as f64;
+            for (m, v) in mean.iter_mut().zip(hub_loads(&real, &x, &u)) {
+                *m += v / samples as f64;
+            }
+        }
+        let scale = mean.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut errors = Vec::new();
+        for n_v in [n, 2 * n, 3 * n, 6 * n] {
+            let virt = Model::load(ac, n_v).unwrap();
+            let loads = hub_loads(&virt, &x, &u);
+            let err = loads
+                .iter()
+                .zip(&mean)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+                / scale;
+            errors.push(err);
+        }
+        for w in errors.windows(2) {
+            assert!(w[1] < w[0], "{ac}: errors {errors:?} must fall with N_V");
+        }
+        assert!(errors[0] < 0.01, "{ac}: N_V = N error {:e}", errors[0]);
+        assert!(
+            *errors.last().unwrap() < 1e-5,
+            "{ac}: N_V = 6N error {errors:?}"
+        );
+    }
+}
+
+#[test]
+fn without_reverse_flow_the_virtual_blade_quadrature_converges_spectrally() {
+    // Root cutout 0.25 R keeps the blades out of the reverse-flow circle (radius mu R = 0.18 R at
+    // 40 m/s): the one-blade load is smooth in psi and the trapezoidal sum converges to round-off.
+    // Measured: 3.8e-4, 2.7e-9, 5.0e-11 for N_V = N, 2N, 3N.
+    let mut cfg = rotorcraft::physics::config::load_aircraft("bo105").unwrap();
+    cfg.main_rotor[0].root_cutout = 0.25;
+    let real = Model::new(&cfg, BladeMode::Real).unwrap();
+    let u = controls();
+    let mut x = forward_flight_state(&real);
+    let az = real.slots[0].azimuth;
+    let mut mean = [0.0; 6];
+    for i in 0..720 {
+        x[az] = TAU * i as f64 / 720.0;
+        for (m, v) in mean.iter_mut().zip(hub_loads(&real, &x, &u)) {
+            *m += v / 720.0;
+        }
+    }
+    let scale = mean.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let virt = Model::new(&cfg, BladeMode::Virtual(12)).unwrap();
+    let err = hub_loads(&virt, &x, &u)
+        .iter()
+        .zip(&mean)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+        / scale;
+    assert!(err < 1e-9, "N_V = 3N error {err:e}");
+}
