@@ -284,6 +284,20 @@ fn any_blade_count_odd_or_even_obeys_the_virtual_blade_properties() {
     }
 }
 
+/// Mean of the real-blade hub loads over one revolution of psi_r (720 samples: exact for all
+/// harmonics below 720/rev).
+fn azimuth_mean(real: &Model, x: &mut [f64], u: &Controls) -> [f64; 6] {
+    let az = real.slots[0].azimuth;
+    let mut mean = [0.0; 6];
+    for i in 0..720 {
+        x[az] = TAU * i as f64 / 720.0;
+        for (m, v) in mean.iter_mut().zip(hub_loads(real, x, u)) {
+            *m += v / 720.0;
+        }
+    }
+    mean
+}
+
 #[test]
 fn virtual_blades_converge_to_the_azimuth_averaged_real_blades() {
     // The virtual-blade sum (N/N_V) sum_k F(psi_k) is the trapezoidal rule for N times the azimuth
@@ -296,15 +310,7 @@ fn virtual_blades_converge_to_the_azimuth_averaged_real_blades() {
         let n = real.rotors[0].blades;
         let u = controls();
         let mut x = forward_flight_state(&real);
-        let az = real.slots[0].azimuth;
-        let samples = 720;
-        let mut mean = [0.0; 6];
-        for i in 0..samples {
-            x[az] = TAU * i as f64 / samples as f64;
-            for (m, v) in mean.iter_mut().zip(hub_loads(&real, &x, &u)) {
-                *m += v / samples as f64;
-            }
-        }
+        let mean = azimuth_mean(&real, &mut x, &u);
         let scale = mean.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let mut errors = Vec::new();
         for n_v in [n, 2 * n, 3 * n, 6 * n] {
@@ -338,14 +344,7 @@ fn without_reverse_flow_the_virtual_blade_quadrature_converges_spectrally() {
     let real = Model::new(&cfg, BladeMode::Real).unwrap();
     let u = controls();
     let mut x = forward_flight_state(&real);
-    let az = real.slots[0].azimuth;
-    let mut mean = [0.0; 6];
-    for i in 0..720 {
-        x[az] = TAU * i as f64 / 720.0;
-        for (m, v) in mean.iter_mut().zip(hub_loads(&real, &x, &u)) {
-            *m += v / 720.0;
-        }
-    }
+    let mean = azimuth_mean(&real, &mut x, &u);
     let scale = mean.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let virt = Model::new(&cfg, BladeMode::Virtual(12)).unwrap();
     let err = hub_loads(&virt, &x, &u)
