@@ -315,7 +315,7 @@
     </ScalarVariable>
     <!-- 42 -->
     <ScalarVariable name="power" valueReference="229" causality="output" variability="continuous"
-      description="Main-rotor shaft power, rotor torque times Omega, W, positive when absorbed by the rotor (displayUnit kW)">
+      description="Total shaft power, main rotors (aerodynamic torque times Omega) plus tail rotor, W, positive when absorbed by the rotors (displayUnit kW)">
       <Real declaredType="Power" unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- 43 -->

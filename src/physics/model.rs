@@ -158,7 +158,7 @@ pub struct Outputs {
     pub thrust: f64,
     /// Sum of main-rotor torque, N m.
     pub torque: f64,
-    /// Main rotors plus tail rotor, W.
+    /// Total shaft power, main rotors plus tail rotor, W (the FMU output `power`).
     pub power: f64,
     /// Sum over main rotors of hub force, N, and hub moment (each about its own hub), N m.
     pub hub_force: Vec3,
