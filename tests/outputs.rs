@@ -118,3 +118,31 @@ fn an_unvalidated_singular_inertia_is_an_error_not_a_panic() {
         .to_string()
         .contains("unknown aircraft"));
 }
+
+#[test]
+fn checked_derivatives_name_bad_inputs_and_results() {
+    let model = Model::load("bo105", 8).unwrap();
+    let x = model.initial_state(Vec3::new(20.0, 0.0, 0.0), 0.0);
+    let u = Controls {
+        theta0: deg(14.0),
+        ..Default::default()
+    };
+    assert_eq!(
+        model.checked_derivatives(&x, &u).unwrap(),
+        model.derivatives(&x, &u)
+    );
+    let bad = Controls {
+        theta1s: f64::NAN,
+        ..u
+    };
+    let err = model.checked_derivatives(&x, &bad).unwrap_err().to_string();
+    assert!(
+        err.contains("theta1s") && err.contains("not finite"),
+        "{err}"
+    );
+    let err = model
+        .checked_derivatives(&x[..5], &u)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("5 entries"), "{err}");
+}

@@ -346,6 +346,22 @@ impl Model {
         self.evaluate(x, u).x_dot
     }
 
+    /// f with its inputs and result checked: a wrong-length or non-finite state or control, or a
+    /// non-finite derivative, is an error that names the entry. For callers at a trust boundary
+    /// (FFI, CLI); the hot loops use [`Model::derivatives`].
+    pub fn checked_derivatives(&self, x: &[f64], u: &Controls) -> Result<Vec<f64>, ModelError> {
+        self.check_inputs(x, u)?;
+        let d = self.derivatives(x, u);
+        if let Some(i) = d.iter().position(|v| !v.is_finite()) {
+            return Err(ModelError::BadInput(format!(
+                "the derivative of state '{}' is not finite ({})",
+                self.state_names()[i],
+                d[i]
+            )));
+        }
+        Ok(d)
+    }
+
     /// f with the body held fixed: the body-state derivatives are zero, the rotor flapping,
     /// inflow and azimuth evolve at the frozen flight condition of `x`.
     pub fn derivatives_body_fixed(&self, x: &[f64], u: &Controls) -> Vec<f64> {
