@@ -183,9 +183,9 @@ pub fn dormand_prince(
         }
         k.truncate(1);
         let mut stage = vec![0.0; n];
-        for s in 1..7 {
+        for (s, a) in A.iter().enumerate().skip(1) {
             for i in 0..n {
-                stage[i] = x[i] + h * (0..s).map(|j| A[s][j] * k[j][i]).sum::<f64>();
+                stage[i] = x[i] + h * (0..s).map(|j| a[j] * k[j][i]).sum::<f64>();
             }
             k.push(f(&stage));
         }
