@@ -2,7 +2,7 @@
 //! Main-rotor downwash on the fuselage and the tailplane is not modelled.
 
 use crate::physics::config::{FuselageConfig, SurfaceConfig};
-use crate::physics::frames::{wrap_pi, Vec3};
+use crate::physics::frames::{reverse_flow_angle, Vec3};
 
 /// Fuselage: polynomial forces and moments in alpha, beta, scaled with dynamic pressure.
 #[derive(Debug, Clone)]
@@ -85,32 +85,22 @@ impl Surface {
         let force = match self.kind {
             SurfaceKind::Horizontal => {
                 let (u, w) = (local.x, local.z);
-                let alpha = wrap_pi(w.atan2(u) + self.incidence);
-                let cl = (self.lift_slope * reverse_flow(alpha)).clamp(-self.cl_max, self.cl_max);
+                let alpha = w.atan2(u) + self.incidence;
+                let cl =
+                    (self.lift_slope * reverse_flow_angle(alpha)).clamp(-self.cl_max, self.cl_max);
                 // Lift perpendicular to the local flow, upward for positive alpha.
                 Vec3::new(w, 0.0, -u) * (0.5 * rho * self.area * cl * (u * u + w * w).sqrt())
             }
             SurfaceKind::Vertical => {
                 let (u, vv) = (local.x, local.y);
-                let beta = wrap_pi(vv.atan2(u) - self.incidence);
-                let cy = -(self.lift_slope * reverse_flow(beta)).clamp(-self.cl_max, self.cl_max);
+                let beta = vv.atan2(u) - self.incidence;
+                let cy =
+                    -(self.lift_slope * reverse_flow_angle(beta)).clamp(-self.cl_max, self.cl_max);
                 // Side force perpendicular to the local flow, to starboard for positive C_Y.
                 Vec3::new(-vv, u, 0.0) * (0.5 * rho * self.area * cy * (u * u + vv * vv).sqrt())
             }
         };
         (force, self.position.cross(&force))
-    }
-}
-
-/// Map a flow angle beyond +-90 deg to the equivalent angle with the trailing edge first.
-fn reverse_flow(a: f64) -> f64 {
-    use std::f64::consts::{FRAC_PI_2, PI};
-    if a > FRAC_PI_2 {
-        a - PI
-    } else if a < -FRAC_PI_2 {
-        a + PI
-    } else {
-        a
     }
 }
 

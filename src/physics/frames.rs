@@ -49,6 +49,20 @@ pub fn wrap_pi(a: f64) -> f64 {
     w
 }
 
+/// The flow angle seen by a section working trailing edge first: wraps `a` into (-pi, pi], then
+/// maps angles beyond +-90 deg by -+ pi, so the result lies in [-pi/2, pi/2].
+pub fn reverse_flow_angle(a: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let a = wrap_pi(a);
+    if a > FRAC_PI_2 {
+        a - PI
+    } else if a < -FRAC_PI_2 {
+        a + PI
+    } else {
+        a
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

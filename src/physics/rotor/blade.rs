@@ -101,15 +101,7 @@ pub struct BladeLoads {
 /// the effective angle is alpha -+ pi. Lift is linear up to |C_l| = C_lmax.
 #[inline]
 pub fn section_coefficients(p: &BladeProperties, alpha: f64) -> (f64, f64) {
-    use std::f64::consts::{FRAC_PI_2, PI};
-    let a = crate::physics::frames::wrap_pi(alpha);
-    let a_eff = if a > FRAC_PI_2 {
-        a - PI
-    } else if a < -FRAC_PI_2 {
-        a + PI
-    } else {
-        a
-    };
+    let a_eff = crate::physics::frames::reverse_flow_angle(alpha);
     let cl = (p.lift_slope * a_eff).clamp(-p.cl_max, p.cl_max);
     let cd = p.drag[0] + p.drag[1] * a_eff.abs() + p.drag[2] * a_eff * a_eff;
     (cl, cd)
