@@ -7,5 +7,6 @@ pub mod config;
 pub mod frames;
 pub mod integrator;
 pub mod model;
+pub mod output_names;
 pub mod rotor;
 pub mod tail_rotor;
