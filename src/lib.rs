@@ -21,6 +21,7 @@
 //! # Ok::<(), rotorcraft::ModelError>(())
 //! ```
 
+pub mod analysis;
 pub mod fmi2;
 pub mod physics;
 
