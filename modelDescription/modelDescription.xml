@@ -77,10 +77,10 @@
       <Real quantity="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </SimpleType>
     <SimpleType name="Length">
-      <Real quantity="Length" unit="m"/>
+      <Real quantity="Length" unit="m" displayUnit="ft"/>
     </SimpleType>
     <SimpleType name="Velocity">
-      <Real quantity="Velocity" unit="m/s"/>
+      <Real quantity="Velocity" unit="m/s" displayUnit="kt"/>
     </SimpleType>
     <SimpleType name="Acceleration">
       <Real quantity="Acceleration" unit="m/s2"/>
@@ -102,7 +102,9 @@
   <LogCategories>
     <Category name="logStatusError" description="Log messages with status fmi2Error or fmi2Fatal"/>
     <Category name="logStatusWarning" description="Log messages with status fmi2Warning"/>
-    <Category name="logCalls" description="Log every call of an fmi2 function with its arguments"/>
+    <Category name="logAll" description="All categories: enabling it enables every category"/>
+    <Category name="logTrim" description="The initialization trim: flight condition, iterations, residual, the equations and their residuals"/>
+    <Category name="logCalls" description="The name of every fmi2 function called, with its main arguments"/>
   </LogCategories>
 
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
@@ -136,17 +138,17 @@
     <!-- 6 -->
     <ScalarVariable name="gamma_trim" valueReference="6" causality="parameter" variability="fixed"
       description="Trim flight-path angle above the horizontal, rad, positive climbing (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad" start="0"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="turn_rate_trim" valueReference="7" causality="parameter" variability="fixed"
       description="Trim turn rate (rate of change of heading psi), rad/s, positive turning right, clockwise seen from above (displayUnit deg/s); 0 = straight flight">
-      <Real declaredType="AngularVelocity" unit="rad/s" start="0"/>
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="beta_trim" valueReference="8" causality="parameter" variability="fixed"
       description="Trim sideslip angle, rad, positive with the relative wind from the right, v &gt; 0 (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad" start="0"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="step_size_internal" valueReference="9" causality="parameter" variability="fixed"
@@ -156,77 +158,77 @@
     <!-- 10 -->
     <ScalarVariable name="d_theta0" valueReference="101" causality="input" variability="continuous"
       description="Main-rotor collective pitch increment added to the trimmed collective, rad (displayUnit deg); positive increases blade pitch and thrust">
-      <Real declaredType="Angle" unit="rad" start="0"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="d_theta1s" valueReference="102" causality="input" variability="continuous"
       description="Main-rotor longitudinal cyclic increment added to the trimmed theta1s, rad (displayUnit deg); theta(psi) = theta0 + theta_tw r/R + theta1s sin(psi) + theta1c cos(psi), negative tilts the disc forward (nose down)">
-      <Real declaredType="Angle" unit="rad" start="0"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- 12 -->
     <ScalarVariable name="d_theta1c" valueReference="103" causality="input" variability="continuous"
       description="Main-rotor lateral cyclic increment added to the trimmed theta1c, rad (displayUnit deg); positive tilts the disc to port (roll left) for a counterclockwise rotor">
-      <Real declaredType="Angle" unit="rad" start="0"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="d_theta0tr" valueReference="104" causality="input" variability="continuous"
       description="Tail-rotor collective pitch increment added to the trimmed tail-rotor collective, rad (displayUnit deg); positive increases tail-rotor thrust (along body +y for a counterclockwise main rotor, yawing the nose left)">
-      <Real declaredType="Angle" unit="rad" start="0"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="u" valueReference="201" causality="output" variability="continuous"
       description="Velocity of the CG along body x (forward), m/s; relative to the earth and, without wind, to the air">
-      <Real declaredType="Velocity" unit="m/s"/>
+      <Real declaredType="Velocity" unit="m/s" displayUnit="kt"/>
     </ScalarVariable>
     <!-- 15 -->
     <ScalarVariable name="v" valueReference="202" causality="output" variability="continuous"
       description="Velocity of the CG along body y (right), m/s">
-      <Real declaredType="Velocity" unit="m/s"/>
+      <Real declaredType="Velocity" unit="m/s" displayUnit="kt"/>
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="w" valueReference="203" causality="output" variability="continuous"
       description="Velocity of the CG along body z (down), m/s">
-      <Real declaredType="Velocity" unit="m/s"/>
+      <Real declaredType="Velocity" unit="m/s" displayUnit="kt"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="p" valueReference="204" causality="output" variability="continuous"
       description="Body roll rate about x, rad/s, positive right wing down (displayUnit deg/s)">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="q" valueReference="205" causality="output" variability="continuous"
       description="Body pitch rate about y, rad/s, positive nose up (displayUnit deg/s)">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="r" valueReference="206" causality="output" variability="continuous"
       description="Body yaw rate about z, rad/s, positive nose right (displayUnit deg/s)">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="phi" valueReference="207" causality="output" variability="continuous"
       description="Roll attitude (Euler 3-2-1 bank angle), rad, positive right wing down (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 21 -->
     <ScalarVariable name="theta" valueReference="208" causality="output" variability="continuous"
       description="Pitch attitude (Euler 3-2-1), rad, positive nose up (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="psi" valueReference="209" causality="output" variability="continuous"
       description="Heading (Euler 3-2-1 yaw angle), rad, positive nose right, clockwise from north seen from above (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 23 -->
     <ScalarVariable name="x_N" valueReference="210" causality="output" variability="continuous"
       description="CG position, north component in NED earth axes, m">
-      <Real declaredType="Length" unit="m"/>
+      <Real declaredType="Length" unit="m" displayUnit="ft"/>
     </ScalarVariable>
     <!-- 24 -->
     <ScalarVariable name="y_E" valueReference="211" causality="output" variability="continuous"
       description="CG position, east component in NED earth axes, m">
-      <Real declaredType="Length" unit="m"/>
+      <Real declaredType="Length" unit="m" displayUnit="ft"/>
     </ScalarVariable>
     <!-- 25 -->
     <ScalarVariable name="h" valueReference="212" causality="output" variability="continuous"
@@ -241,17 +243,17 @@
     <!-- 27 -->
     <ScalarVariable name="alpha" valueReference="214" causality="output" variability="continuous"
       description="Fuselage angle of attack atan2(w, u), rad, positive with the relative wind from below (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 28 -->
     <ScalarVariable name="beta" valueReference="215" causality="output" variability="continuous"
       description="Sideslip angle asin(v / V_T), rad, positive with the relative wind from the right (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 29 -->
     <ScalarVariable name="gamma" valueReference="216" causality="output" variability="continuous"
       description="Flight-path angle of the earth-relative velocity above the horizontal, rad, positive climbing (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 30 -->
     <ScalarVariable name="a_x" valueReference="217" causality="output" variability="continuous"
@@ -271,17 +273,17 @@
     <!-- 33 -->
     <ScalarVariable name="beta0" valueReference="220" causality="output" variability="continuous"
       description="Main-rotor coning angle (multi-blade coordinate, non-rotating), rad, positive tip up (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 34 -->
     <ScalarVariable name="beta1c" valueReference="221" causality="output" variability="continuous"
       description="Main-rotor longitudinal flapping, beta(psi) = beta0 + beta1s sin(psi) + beta1c cos(psi) + ..., rad; positive tilts the disc forward, blade high over the tail (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 35 -->
     <ScalarVariable name="beta1s" valueReference="222" causality="output" variability="continuous"
       description="Main-rotor lateral flapping (coefficient of sin(psi)), rad; positive tilts the disc to port, blade high at psi = 90 deg (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 36 -->
     <ScalarVariable name="lambda0" valueReference="223" causality="output" variability="continuous"
@@ -291,22 +293,22 @@
     <!-- 37 -->
     <ScalarVariable name="theta0" valueReference="224" causality="output" variability="continuous"
       description="Main-rotor collective pitch at the rotor centre applied to the blades (trim value + d_theta0), rad (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="theta1s" valueReference="225" causality="output" variability="continuous"
       description="Main-rotor longitudinal cyclic applied (trim value + d_theta1s), rad; negative tilts the disc forward (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 39 -->
     <ScalarVariable name="theta1c" valueReference="226" causality="output" variability="continuous"
       description="Main-rotor lateral cyclic applied (trim value + d_theta1c), rad; positive tilts the disc to port (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 40 -->
     <ScalarVariable name="theta0tr" valueReference="227" causality="output" variability="continuous"
       description="Tail-rotor collective pitch applied (trim value + d_theta0tr), rad (displayUnit deg)">
-      <Real declaredType="Angle" unit="rad"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 41 -->
     <ScalarVariable name="thrust" valueReference="228" causality="output" variability="continuous"

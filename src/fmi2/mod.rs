@@ -1,8 +1,10 @@
-//! FMI 2.0 layer; for now only the variable table derived from modelDescription.xml.
+//! The FMI 2.0 Co-Simulation layer: translates between the C interface and the physics.
 //!
-//! `modelDescription/modelDescription.xml` is the one source of truth for the FMU interface
-//! (DESIGN.md section 6). `build.rs` reads it and generates [`variables`]: the GUID, the model
-//! identifier, a `VR_<NAME>` value-reference constant per variable and the
-//! [`variables::VARIABLES`] table. The C entry points come in a later issue.
-
+//! `modelDescription/modelDescription.xml` is the one source of truth for the interface
+//! (DESIGN.md 6); `build.rs` generates [`variables`] from it and checks it against the Rust
+//! enums of [`names`] and [`crate::physics::output_names::Output`].
+//!
+//! - [`names`]: the parameters, inputs and trim outputs this FMU serves;
+//! - [`variables`]: the generated variable table and value-reference map;
+pub mod names;
 pub mod variables;
