@@ -6,5 +6,13 @@
 //!
 //! - [`names`]: the parameters, inputs and trim outputs this FMU serves;
 //! - [`variables`]: the generated variable table and value-reference map;
+pub mod envelope;
+pub mod instance;
+pub mod logger;
 pub mod names;
+pub mod parameters;
+pub mod serialize;
+pub mod start;
+pub mod state_machine;
+pub mod uri;
 pub mod variables;

@@ -276,6 +276,26 @@ pub fn load_aircraft(name_or_path: &str) -> Result<AircraftConfig, ConfigError> 
     }
 }
 
+/// Load an aircraft as [`load_aircraft`] does, but look a plain name (letters, digits, `_`, `-`)
+/// up first as `<aircraft_dir>/<name>.toml`, the name lower-cased (the FMU's
+/// `resources/aircraft`); errors from that file name its path.
+pub fn load_aircraft_in(
+    name_or_path: &str,
+    aircraft_dir: &std::path::Path,
+) -> Result<AircraftConfig, ConfigError> {
+    let plain_name = !name_or_path.is_empty()
+        && name_or_path
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    if plain_name {
+        let file = aircraft_dir.join(format!("{}.toml", name_or_path.to_ascii_lowercase()));
+        if let Ok(text) = std::fs::read_to_string(&file) {
+            return from_toml_str(&text, &file.display().to_string());
+        }
+    }
+    load_aircraft(name_or_path)
+}
+
 /// Parse an aircraft from TOML text and validate it.
 ///
 /// `origin` (a file name or built-in name) becomes [`ConfigError::file`]. Parse errors carry

@@ -1,0 +1,463 @@
+//! The co-simulation slave in plain Rust: calling sequence, variables, steps, FMU states.
+
+use super::*;
+use crate::fmi2::logger::tests::recording;
+use crate::fmi2::serialize::{from_bytes, to_bytes};
+use crate::fmi2::variables::*;
+use crate::physics::model::body_index;
+use std::cell::RefCell;
+use std::rc::Rc;
+
+type Log = Rc<RefCell<Vec<(Status, String, String)>>>;
+
+fn instance() -> (Instance, Log) {
+    let (logger, log) = recording(false);
+    (Instance::new("test", None, logger), log)
+}
+
+/// An instance in StepComplete at t = 0 with `set` applied before initialization.
+fn running(set: impl FnOnce(&mut Instance)) -> (Instance, Log) {
+    let (mut i, log) = instance();
+    assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
+    set(&mut i);
+    assert_eq!(
+        i.enter_initialization_mode(),
+        Status::Ok,
+        "{:?}",
+        log.borrow()
+    );
+    assert!(
+        i.exit_initialization_mode() <= Status::Warning,
+        "{:?}",
+        log.borrow()
+    );
+    assert_eq!(i.state(), State::StepComplete);
+    (i, log)
+}
+
+fn last_error(log: &Log) -> String {
+    log.borrow()
+        .iter()
+        .rev()
+        .find(|m| m.0 >= Status::Discard)
+        .map(|m| m.2.clone())
+        .unwrap_or_default()
+}
+
+fn real(i: &mut Instance, vr: u32) -> f64 {
+    let mut v = [f64::NAN];
+    assert_eq!(i.get_real(&[vr], &mut v), Status::Ok);
+    v[0]
+}
+
+fn body_outputs(i: &mut Instance) -> Vec<f64> {
+    let vrs: Vec<u32> = (VR_U..=VR_M_HUB_Z).collect();
+    let mut v = vec![0.0; vrs.len()];
+    assert_eq!(i.get_real(&vrs, &mut v), Status::Ok);
+    v
+}
+
+fn step(i: &mut Instance, h: f64, n: usize) {
+    for _ in 0..n {
+        let t = i.time();
+        assert_eq!(i.do_step(t, h), Status::Ok);
+    }
+}
+
+#[test]
+fn a_run_advances_time_exactly_and_gives_finite_outputs() {
+    let (mut i, _) = running(|_| {});
+    step(&mut i, 0.01, 20);
+    assert!((i.time() - 0.2).abs() < 1e-12);
+    let y = body_outputs(&mut i);
+    assert!(y.iter().all(|v| v.is_finite()), "{y:?}");
+    assert!((real(&mut i, VR_V_T) - 30.8667).abs() < 3.0);
+    assert_eq!(i.terminate(), Status::Ok);
+    assert_eq!(i.state(), State::Terminated);
+    // Outputs stay readable after termination.
+    assert!(real(&mut i, VR_U).is_finite());
+}
+
+#[test]
+fn do_step_before_initialization_is_an_illegal_call() {
+    let (mut i, log) = instance();
+    assert_eq!(i.do_step(0.0, 0.01), Status::Error);
+    let e = last_error(&log);
+    assert!(e.starts_with("fmi2DoStep: Illegal call sequence"), "{e}");
+    assert_eq!(
+        i.state(),
+        State::Instantiated,
+        "a rejected call changes nothing"
+    );
+    let mut v = [0.0];
+    assert_eq!(i.get_real(&[VR_U], &mut v), Status::Error);
+    assert!(last_error(&log).starts_with("fmi2GetReal: Illegal call sequence"));
+}
+
+#[test]
+fn fixed_parameters_cannot_be_set_after_initialization_tunable_n_v_can() {
+    let (mut i, log) = running(|_| {});
+    assert_eq!(i.set_real(&[VR_V_TRIM], &[40.0]), Status::Error);
+    let e = last_error(&log);
+    assert!(e.contains("`V_trim` is a fixed parameter"), "{e}");
+    assert_eq!(i.state(), State::StepComplete);
+    assert_eq!(
+        i.set_string(&[VR_AIRCRAFT], &["aw09".to_string()]),
+        Status::Error
+    );
+    assert_eq!(i.set_integer(&[VR_N_V], &[8]), Status::Ok);
+    step(&mut i, 0.01, 1);
+    let mut n = [0];
+    assert_eq!(i.get_integer(&[VR_N_V], &mut n), Status::Ok);
+    assert_eq!(n[0], 8);
+}
+
+#[test]
+fn nan_inputs_and_wrong_types_are_rejected_naming_the_variable() {
+    let (mut i, log) = running(|_| {});
+    assert_eq!(i.set_real(&[VR_D_THETA1S], &[f64::NAN]), Status::Error);
+    assert!(last_error(&log).contains("input `d_theta1s` must be finite"));
+    assert_eq!(i.set_real(&[VR_D_THETA0], &[f64::INFINITY]), Status::Error);
+    assert_eq!(real(&mut i, VR_D_THETA0), 0.0, "the input kept its value");
+    assert_eq!(i.set_real(&[VR_N_V], &[3.0]), Status::Error);
+    assert!(last_error(&log).contains("`N_V` (value reference 2) is a Integer variable"));
+    assert_eq!(i.set_real(&[VR_Q], &[1.0]), Status::Error);
+    assert!(last_error(&log).contains("`q` is an output"));
+    assert_eq!(i.set_real(&[999], &[1.0]), Status::Error);
+    assert!(last_error(&log).contains("unknown value reference 999"));
+    let mut b = [false];
+    assert_eq!(i.get_boolean(&[VR_Q], &mut b), Status::Error);
+    assert_eq!(
+        i.set_real(&[VR_D_THETA0, VR_D_THETA1C], &[0.0]),
+        Status::Error
+    );
+    assert!(last_error(&log).contains("2 value references but 1 values"));
+    // Still usable.
+    step(&mut i, 0.01, 1);
+}
+
+#[test]
+fn an_invalid_n_v_is_an_error_naming_n_v_and_n() {
+    // At initialization ...
+    let (mut i, log) = instance();
+    i.set_string(&[VR_AIRCRAFT], &["aw09".into()]);
+    i.set_integer(&[VR_N_V], &[2]);
+    assert_eq!(i.enter_initialization_mode(), Status::Error);
+    let e = last_error(&log);
+    assert!(e.contains("N_V = 2") && e.contains("5-bladed"), "{e}");
+    assert_eq!(i.state(), State::Instantiated);
+    // ... and between steps (N_V = 1 as well).
+    let (mut i, log) = running(|i| {
+        i.set_string(&[VR_AIRCRAFT], &["aw09".into()]);
+    });
+    for bad in [1, 4] {
+        assert_eq!(i.set_integer(&[VR_N_V], &[bad]), Status::Error);
+        let e = last_error(&log);
+        assert!(
+            e.contains(&format!("N_V = {bad}")) && e.contains("N_V >= 5"),
+            "{e}"
+        );
+    }
+    assert_eq!(i.set_integer(&[VR_N_V], &[-3]), Status::Error);
+    step(&mut i, 0.01, 1);
+}
+
+#[test]
+fn an_unknown_aircraft_fails_initialization_with_its_name() {
+    let (mut i, log) = instance();
+    i.set_string(&[VR_AIRCRAFT], &["no_such_heli".into()]);
+    assert_eq!(i.enter_initialization_mode(), Status::Error);
+    let e = last_error(&log);
+    assert!(
+        e.contains("fmi2EnterInitializationMode")
+            && e.contains("no_such_heli")
+            && e.contains("unknown aircraft"),
+        "{e}"
+    );
+}
+
+#[test]
+fn aircraft_from_the_resources_directory_and_broken_files() {
+    let dir = std::env::temp_dir().join(format!("rotorcraft-fmi2-test-{}", std::process::id()));
+    let aircraft = dir.join("aircraft");
+    std::fs::create_dir_all(&aircraft).unwrap();
+    let text = crate::physics::config::builtin("aw09")
+        .unwrap()
+        .replace("name = \"aw09\"", "name = \"custom\"");
+    std::fs::write(aircraft.join("custom.toml"), &text).unwrap();
+    std::fs::write(
+        aircraft.join("broken.toml"),
+        text.replace("radius = 5.5", "radius = -5.5"),
+    )
+    .unwrap();
+    let (logger, log) = recording(false);
+    let mut i = Instance::new("res", Some(dir.clone()), logger);
+    i.set_string(&[VR_AIRCRAFT], &["custom".into()]);
+    assert_eq!(
+        i.enter_initialization_mode(),
+        Status::Ok,
+        "{:?}",
+        log.borrow()
+    );
+    let (logger, log) = recording(false);
+    let mut i = Instance::new("res", Some(dir.clone()), logger);
+    i.set_string(&[VR_AIRCRAFT], &["broken".into()]);
+    assert_eq!(i.enter_initialization_mode(), Status::Error);
+    let e = last_error(&log);
+    assert!(
+        e.contains("broken.toml") && e.contains("main_rotor[0].radius"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn communication_point_must_match_the_fmu_time() {
+    let (mut i, log) = running(|i| {
+        i.setup_experiment(2.0, Some(2.05));
+    });
+    assert_eq!(i.time(), 2.0);
+    assert_eq!(i.do_step(2.1, 0.01), Status::Error);
+    assert!(last_error(&log).contains("does not match the FMU time 2"));
+    assert_eq!(
+        i.do_step(2.0 + 1e-12, 0.01),
+        Status::Ok,
+        "within 1e-9 relative"
+    );
+    assert_eq!(i.do_step(i.time(), 0.0), Status::Error);
+    assert_eq!(i.do_step(i.time(), 0.1), Status::Error);
+    assert!(last_error(&log).contains("past the stopTime"));
+}
+
+#[test]
+fn a_step_is_n_equal_rk4_sub_steps() {
+    let (mut i, _) = running(|i| {
+        i.set_boolean(&[VR_TRIM], &[false]);
+    });
+    let run = i.run.clone().unwrap();
+    i.set_real(&[VR_D_THETA0], &[0.01]);
+    // 0.0105 s at step_size_internal 0.001: 11 sub-steps of 0.0105 / 11.
+    assert_eq!(i.do_step(0.0, 0.0105), Status::Ok);
+    let u = with_inputs(run.trim_controls, [0.01, 0.0, 0.0, 0.0]);
+    let mut x = run.x.clone();
+    for _ in 0..11 {
+        x = rk4_step(&run.model, &x, &u, 0.0105 / 11.0);
+    }
+    assert_eq!(i.run.as_ref().unwrap().x, x);
+    // 0.01 s is 10 sub-steps, not 11 from round-off.
+    let mut x10 = x.clone();
+    for _ in 0..10 {
+        x10 = rk4_step(&run.model, &x10, &u, 0.01 / 10.0);
+    }
+    assert_eq!(i.do_step(0.0105, 0.01), Status::Ok);
+    assert_eq!(i.run.as_ref().unwrap().x, x10);
+}
+
+#[test]
+fn untrimmed_start_is_the_initial_state_with_zero_controls() {
+    let (mut i, _) = running(|i| {
+        i.set_boolean(&[VR_TRIM], &[false]);
+        i.set_real(&[VR_H_TRIM], &[500.0]);
+    });
+    assert_eq!(real(&mut i, VR_THETA0), 0.0);
+    assert_eq!(real(&mut i, VR_H), 500.0);
+    let mut b = [true];
+    assert_eq!(i.get_boolean(&[VR_TRIM_CONVERGED], &mut b), Status::Ok);
+    assert!(!b[0]);
+    assert_eq!(real(&mut i, VR_TRIM_RESIDUAL), 0.0);
+    i.set_real(&[VR_D_THETA0], &[0.1]);
+    assert_eq!(
+        real(&mut i, VR_THETA0),
+        0.1,
+        "outputs follow the inputs at once"
+    );
+}
+
+#[test]
+fn outputs_in_initialization_mode_come_from_the_start_point() {
+    let (mut i, _) = instance();
+    i.set_boolean(&[VR_TRIM], &[false]);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    i.set_real(&[VR_H_TRIM], &[123.0]);
+    assert_eq!(real(&mut i, VR_H), 123.0);
+    i.set_real(&[VR_H_TRIM], &[321.0]);
+    assert_eq!(
+        real(&mut i, VR_H),
+        321.0,
+        "recomputed for the new parameters"
+    );
+    assert!(i.exit_initialization_mode() <= Status::Warning);
+    assert_eq!(real(&mut i, VR_H), 321.0);
+}
+
+#[test]
+fn a_diverging_state_discards_the_step() {
+    // Untrimmed with zero collective just above the bottom of the ISA range: it falls out.
+    let (mut i, log) = running(|i| {
+        i.set_boolean(&[VR_TRIM], &[false]);
+        i.set_real(&[VR_H_TRIM], &[-995.0]);
+    });
+    let mut status = Status::Ok;
+    let mut steps = 0;
+    while status == Status::Ok && steps < 500 {
+        status = i.do_step(i.time(), 0.01);
+        steps += 1;
+    }
+    assert_eq!(status, Status::Discard);
+    assert_eq!(i.state(), State::StepFailed);
+    assert!(
+        last_error(&log).contains("altitude"),
+        "{}",
+        last_error(&log)
+    );
+    let t_good = i.time();
+    let mut t = f64::NAN;
+    assert_eq!(
+        i.get_real_status(StatusKind::LastSuccessfulTime, &mut t),
+        Status::Ok
+    );
+    assert_eq!(t, t_good);
+    let mut term = false;
+    assert_eq!(
+        i.get_boolean_status(StatusKind::Terminated, &mut term),
+        Status::Ok
+    );
+    assert!(term);
+    assert!(
+        real(&mut i, VR_H) >= -1000.0,
+        "outputs of the last good state"
+    );
+    assert_eq!(
+        i.do_step(t_good, 0.01),
+        Status::Error,
+        "no step after a discard"
+    );
+    assert_eq!(
+        i.get_real_status(StatusKind::DoStepStatus, &mut t),
+        Status::Discard
+    );
+    assert_eq!(i.terminate(), Status::Ok);
+}
+
+#[test]
+fn switching_n_v_between_steps_carries_the_state_over() {
+    let body = |i: &Instance| i.run.as_ref().unwrap().x[..body_index::COUNT].to_vec();
+    let (mut i, _) = running(|_| {});
+    step(&mut i, 0.01, 5);
+    let (_, saved) = i.get_fmu_state();
+    let before = body(&i);
+    // One more step with N_V = 10 ...
+    step(&mut i, 0.01, 1);
+    let virtual_step = body(&i);
+    // ... and the same step after switching to the real blades.
+    assert_eq!(i.set_fmu_state(&saved.unwrap()), Status::Ok);
+    assert_eq!(i.set_integer(&[VR_N_V], &[0]), Status::Ok);
+    assert_eq!(body(&i), before, "applied at the next step, not at the set");
+    step(&mut i, 0.01, 1);
+    assert_eq!(i.run.as_ref().unwrap().model.mode, BladeMode::Real);
+    let real_step = body(&i);
+    for k in 0..body_index::COUNT {
+        let change = (virtual_step[k] - before[k]).abs();
+        let jump = (real_step[k] - virtual_step[k]).abs();
+        assert!(
+            jump <= 0.2 * change + 1e-6,
+            "{}: {} -> {} (N_V = 10) vs {} (real blades)",
+            body_index::NAMES[k],
+            before[k],
+            virtual_step[k],
+            real_step[k]
+        );
+    }
+    assert_eq!(i.set_integer(&[VR_N_V], &[10]), Status::Ok);
+    step(&mut i, 0.01, 1);
+    assert_eq!(i.run.as_ref().unwrap().model.mode, BladeMode::Virtual(10));
+}
+
+#[test]
+fn get_set_and_serialized_states_reproduce_the_run() {
+    let (mut i, _) = running(|i| {
+        i.set_real(&[VR_D_THETA1S], &[0.002]);
+    });
+    step(&mut i, 0.01, 10);
+    let (status, saved) = i.get_fmu_state();
+    assert_eq!(status, Status::Ok);
+    let saved = saved.unwrap();
+    step(&mut i, 0.01, 10);
+    let first = body_outputs(&mut i);
+    let t_end = i.time();
+    assert_eq!(i.set_fmu_state(&saved), Status::Ok);
+    assert!((i.time() - 0.1).abs() < 1e-12);
+    step(&mut i, 0.01, 10);
+    assert_eq!(body_outputs(&mut i), first);
+    assert_eq!(i.time(), t_end);
+
+    // Into a fresh instance, before initialization, from bytes.
+    let bytes = to_bytes(&saved);
+    let (mut fresh, log) = instance();
+    let (status, restored) = fresh.deserialize_fmu_state(&bytes);
+    assert_eq!(status, Status::Ok, "{:?}", log.borrow());
+    assert_eq!(
+        fresh.set_fmu_state(&restored.unwrap()),
+        Status::Ok,
+        "{:?}",
+        log.borrow()
+    );
+    assert_eq!(fresh.state(), State::StepComplete);
+    step(&mut fresh, 0.01, 10);
+    assert_eq!(body_outputs(&mut fresh), first);
+    let mut d = [0.0];
+    fresh.get_real(&[VR_D_THETA1S], &mut d);
+    assert_eq!(d[0], 0.002, "inputs are part of the state");
+}
+
+#[test]
+fn a_state_of_another_aircraft_length_is_rejected() {
+    let (mut i, _) = running(|_| {});
+    let (_, saved) = i.get_fmu_state();
+    let mut wrong = saved.unwrap();
+    wrong.params.aircraft = "aw09".into();
+    let (mut fresh, log) = instance();
+    let bytes = to_bytes(&wrong);
+    let snap = from_bytes(&bytes).unwrap();
+    assert_eq!(fresh.set_fmu_state(&snap), Status::Error);
+    let e = last_error(&log);
+    assert!(
+        e.contains("holds 24 states") && e.contains("\"aw09\" has 26"),
+        "{e}"
+    );
+    assert_eq!(fresh.state(), State::Instantiated);
+    let (status, _) = fresh.deserialize_fmu_state(&bytes[..10]);
+    assert_eq!(status, Status::Error);
+    assert!(last_error(&log).contains("fmi2DeSerializeFMUstate"));
+}
+
+#[test]
+fn reset_returns_to_the_instantiated_start_values() {
+    let (mut i, _) = running(|i| {
+        i.set_real(&[VR_H_TRIM], &[100.0]);
+    });
+    step(&mut i, 0.01, 2);
+    assert_eq!(i.reset(), Status::Ok);
+    assert_eq!(i.state(), State::Instantiated);
+    assert_eq!(i.time(), 0.0);
+    assert_eq!(i.params, Parameters::default());
+    assert!(i.run.is_none());
+    assert_eq!(i.name(), "test");
+}
+
+#[test]
+fn unsupported_functions_say_so() {
+    let (mut i, log) = running(|_| {});
+    assert_eq!(
+        i.unsupported(
+            Function::GetDirectionalDerivative,
+            "no directional derivatives"
+        ),
+        Status::Error
+    );
+    assert!(last_error(&log).contains("fmi2GetDirectionalDerivative: not supported"));
+    assert_eq!(
+        i.get_other_status(Function::GetStatus, StatusKind::PendingStatus),
+        Status::Discard
+    );
+}

@@ -1,0 +1,210 @@
+//! The parameter values of an instance: start values from the model description, typed access
+//! by [`Parameter`], and the checks a value must pass to be set.
+
+use super::names::Parameter;
+use super::variables::{Variable, VariableType};
+
+/// A value of one of the four FMI base types.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    /// The FMI type of the value.
+    pub fn kind(&self) -> VariableType {
+        match self {
+            Value::Real(_) => VariableType::Real,
+            Value::Integer(_) => VariableType::Integer,
+            Value::Boolean(_) => VariableType::Boolean,
+            Value::String(_) => VariableType::String,
+        }
+    }
+
+    /// The value of a `start` attribute of type `kind`.
+    fn parse(kind: VariableType, text: &str) -> Option<Value> {
+        match kind {
+            VariableType::Real => text.trim().parse().ok().map(Value::Real),
+            VariableType::Integer => text.trim().parse().ok().map(Value::Integer),
+            VariableType::Boolean => match text.trim() {
+                "true" | "1" => Some(Value::Boolean(true)),
+                "false" | "0" => Some(Value::Boolean(false)),
+                _ => None,
+            },
+            VariableType::String => Some(Value::String(text.to_string())),
+        }
+    }
+}
+
+/// Every parameter of the FMU, in SI units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameters {
+    /// Built-in aircraft name or path of a TOML file.
+    pub aircraft: String,
+    /// 0 = real blades, else the number of virtual blades.
+    pub n_v: i32,
+    /// Trim at initialization.
+    pub trim: bool,
+    /// m/s
+    pub v_trim: f64,
+    /// m
+    pub h_trim: f64,
+    /// rad
+    pub gamma_trim: f64,
+    /// rad/s
+    pub turn_rate_trim: f64,
+    /// rad
+    pub beta_trim: f64,
+    /// s
+    pub step_size_internal: f64,
+}
+
+impl Default for Parameters {
+    /// The start values of the model description.
+    fn default() -> Parameters {
+        let mut p = Parameters {
+            aircraft: String::new(),
+            n_v: 0,
+            trim: false,
+            v_trim: 0.0,
+            h_trim: 0.0,
+            gamma_trim: 0.0,
+            turn_rate_trim: 0.0,
+            beta_trim: 0.0,
+            step_size_internal: 0.0,
+        };
+        for &parameter in Parameter::ALL {
+            let info = Variable::Parameter(parameter).info();
+            let start = info
+                .start
+                .and_then(|s| Value::parse(info.kind, s))
+                .unwrap_or_else(|| {
+                    panic!(
+                        "build.rs guarantees a start value of type {:?} for `{}`",
+                        info.kind, info.name
+                    )
+                });
+            p.set(parameter, start)
+                .unwrap_or_else(|e| panic!("the start value of `{}` is invalid: {e}", info.name));
+        }
+        p
+    }
+}
+
+impl Parameters {
+    /// The value of a parameter.
+    pub fn get(&self, parameter: Parameter) -> Value {
+        match parameter {
+            Parameter::Aircraft => Value::String(self.aircraft.clone()),
+            Parameter::NV => Value::Integer(self.n_v),
+            Parameter::Trim => Value::Boolean(self.trim),
+            Parameter::VTrim => Value::Real(self.v_trim),
+            Parameter::HTrim => Value::Real(self.h_trim),
+            Parameter::GammaTrim => Value::Real(self.gamma_trim),
+            Parameter::TurnRateTrim => Value::Real(self.turn_rate_trim),
+            Parameter::BetaTrim => Value::Real(self.beta_trim),
+            Parameter::StepSizeInternal => Value::Real(self.step_size_internal),
+        }
+    }
+
+    /// Set a parameter. A value of the wrong type, a non-finite number or one out of range is
+    /// an error naming the parameter; the parameter keeps its value then.
+    pub fn set(&mut self, parameter: Parameter, value: Value) -> Result<(), String> {
+        let name = parameter.name();
+        if value.kind() != parameter.kind() {
+            return Err(format!(
+                "`{name}` is of type {:?}, not {:?}",
+                parameter.kind(),
+                value.kind()
+            ));
+        }
+        if let Value::Real(v) = value {
+            if !v.is_finite() {
+                return Err(format!("`{name}` must be finite, got {v}"));
+            }
+        }
+        match (parameter, value) {
+            (Parameter::Aircraft, Value::String(s)) => {
+                if s.trim().is_empty() {
+                    return Err("`aircraft` must not be empty".into());
+                }
+                self.aircraft = s;
+            }
+            (Parameter::NV, Value::Integer(n)) => {
+                if n < 0 {
+                    return Err(format!(
+                        "`N_V` must be 0 (real blades) or the number of virtual blades, got {n}"
+                    ));
+                }
+                self.n_v = n;
+            }
+            (Parameter::Trim, Value::Boolean(b)) => self.trim = b,
+            (Parameter::VTrim, Value::Real(v)) => {
+                if v < 0.0 {
+                    return Err(format!("`V_trim` must be >= 0 m/s, got {v}"));
+                }
+                self.v_trim = v;
+            }
+            (Parameter::HTrim, Value::Real(v)) => self.h_trim = v,
+            (Parameter::GammaTrim, Value::Real(v)) => self.gamma_trim = v,
+            (Parameter::TurnRateTrim, Value::Real(v)) => self.turn_rate_trim = v,
+            (Parameter::BetaTrim, Value::Real(v)) => self.beta_trim = v,
+            (Parameter::StepSizeInternal, Value::Real(v)) => {
+                if v < 1e-6 {
+                    return Err(format!("`step_size_internal` must be >= 1e-6 s, got {v}"));
+                }
+                self.step_size_internal = v;
+            }
+            (p, v) => unreachable!("type checked above: {p:?} = {v:?}"),
+        }
+        Ok(())
+    }
+
+    /// N_V as a count (checked non-negative by [`Parameters::set`]).
+    pub fn n_v(&self) -> usize {
+        usize::try_from(self.n_v).expect("N_V >= 0")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_xml_start_values() {
+        let p = Parameters::default();
+        assert_eq!(p.aircraft, "bo105");
+        assert_eq!(p.n_v, 10);
+        assert!(p.trim);
+        assert!((p.v_trim - 60.0 * 1852.0 / 3600.0).abs() < 1e-9);
+        assert_eq!(p.step_size_internal, 0.001);
+        for &q in Parameter::ALL {
+            assert_eq!(p.get(q).kind(), q.kind(), "{q:?}");
+        }
+    }
+
+    #[test]
+    fn bad_values_are_rejected_naming_the_parameter() {
+        let mut p = Parameters::default();
+        let e = p.set(Parameter::VTrim, Value::Real(f64::NAN)).unwrap_err();
+        assert!(e.contains("V_trim") && e.contains("finite"), "{e}");
+        let e = p.set(Parameter::NV, Value::Integer(-1)).unwrap_err();
+        assert!(e.contains("N_V"), "{e}");
+        let e = p.set(Parameter::NV, Value::Real(3.0)).unwrap_err();
+        assert!(e.contains("N_V") && e.contains("Integer"), "{e}");
+        let e = p
+            .set(Parameter::StepSizeInternal, Value::Real(0.0))
+            .unwrap_err();
+        assert!(e.contains("step_size_internal"), "{e}");
+        let e = p
+            .set(Parameter::Aircraft, Value::String(" ".into()))
+            .unwrap_err();
+        assert!(e.contains("aircraft"), "{e}");
+        assert_eq!(p, Parameters::default(), "nothing changed");
+        p.set(Parameter::HTrim, Value::Real(300.0)).unwrap();
+        assert_eq!(p.get(Parameter::HTrim), Value::Real(300.0));
+    }
+}
