@@ -170,10 +170,10 @@ impl Instance {
         self.time
     }
 
-    /// Log an error of the C layer (e.g. a null pointer) under `function`.
-    pub fn log_error(&self, function: Function, message: &str) {
+    /// Log a message of the C layer (a null pointer, a caught panic) under `function`.
+    pub fn log(&self, status: Status, function: Function, message: &str) {
         self.logger
-            .status(Status::Error, &format!("{}: {message}", function.name()));
+            .status(status, &format!("{}: {message}", function.name()));
     }
 
     /// After a panic was caught: the instance is Fatal.

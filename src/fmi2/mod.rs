@@ -7,6 +7,7 @@
 //! - [`names`]: the parameters, inputs and trim outputs this FMU serves;
 //! - [`variables`]: the generated variable table and value-reference map;
 pub mod envelope;
+pub mod ffi;
 pub mod instance;
 pub mod logger;
 pub mod names;

@@ -1,0 +1,825 @@
+//! The C entry points of the FMI 2.0 common and co-simulation APIs.
+//!
+//! They only translate: pointers to slices and strings, C enums to Rust ones, and back; the
+//! behaviour is [`Instance`]'s. Every entry point runs under `catch_unwind` (a panic becomes
+//! fmi2Fatal and a log message, never an unwind into C); a null instance is fmi2Error, and so
+//! is a null array with nvr > 0 (with a log message). No function keeps global state, so
+//! instances are independent, also on different threads.
+
+#![allow(non_snake_case)]
+#![allow(clippy::missing_safety_doc)]
+
+use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+use super::instance::{Instance, StatusKind};
+use super::logger::{Logger, Sink, Status};
+use super::serialize::{to_bytes, Snapshot};
+use super::state_machine::Function;
+use super::uri::file_uri_to_path;
+use super::variables::GUID;
+
+pub type Fmi2Component = *mut c_void;
+pub type Fmi2FMUstate = *mut c_void;
+pub type Fmi2Status = c_int;
+pub type Fmi2Boolean = c_int;
+pub type Fmi2ValueReference = c_uint;
+
+/// `fmi2CallbackLogger`: C-variadic, called with the format "%s" and the message.
+pub type Fmi2CallbackLogger = Option<
+    unsafe extern "C" fn(
+        env: *mut c_void,
+        instance_name: *const c_char,
+        status: Fmi2Status,
+        category: *const c_char,
+        message: *const c_char,
+        ...
+    ),
+>;
+
+/// `fmi2CallbackFunctions`.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct Fmi2CallbackFunctions {
+    pub logger: Fmi2CallbackLogger,
+    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, Fmi2Status)>,
+    pub component_environment: *mut c_void,
+}
+
+/// `fmi2CoSimulation`.
+const FMI2_CO_SIMULATION: c_int = 1;
+
+/// What an `fmi2Component` points to.
+struct Component {
+    instance: Instance,
+    /// The strings handed out by the last fmi2GetString (valid until the next call).
+    strings: Vec<CString>,
+}
+
+/// What an `fmi2FMUstate` points to; the tag catches a pointer that is not one of ours.
+struct StateBox {
+    tag: u64,
+    snapshot: Snapshot,
+}
+
+const STATE_TAG: u64 = 0x5243_464d_5553_5441; // "RCFMUSTA"
+
+fn status(s: Status) -> Fmi2Status {
+    s as Fmi2Status
+}
+
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_string())
+}
+
+/// Run `body` on the instance behind `c`: null is fmi2Error; a panic is fmi2Fatal, logged.
+unsafe fn with_instance(
+    c: Fmi2Component,
+    function: Function,
+    body: impl FnOnce(&mut Component) -> Status,
+) -> Fmi2Status {
+    if c.is_null() {
+        return status(Status::Error);
+    }
+    // SAFETY: a non-null component is one fmi2Instantiate returned (FMI contract).
+    let comp = unsafe { &mut *(c as *mut Component) };
+    match catch_unwind(AssertUnwindSafe(|| body(comp))) {
+        Ok(s) => status(s),
+        Err(payload) => {
+            let message = panic_message(payload.as_ref());
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                comp.instance.set_fatal();
+                comp.instance.log(
+                    Status::Fatal,
+                    function,
+                    &format!("internal error (panic): {message}"),
+                );
+            }));
+            status(Status::Fatal)
+        }
+    }
+}
+
+/// The slice behind `p`, or an error message if `p` is null with `n > 0`.
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        Ok(&[])
+    } else if p.is_null() {
+        Err(format!("{what} is NULL but nvr = {n}"))
+    } else {
+        // SAFETY: the importer passes n valid elements (FMI contract).
+        Ok(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if p.is_null() {
+        Err(format!("{what} is NULL but nvr = {n}"))
+    } else {
+        // SAFETY: as for `slice`.
+        Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+/// A C string as UTF-8, or what is wrong with it.
+unsafe fn string(p: *const c_char, what: &str) -> Result<String, String> {
+    if p.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: a non-null fmi2String is NUL-terminated (FMI contract).
+    unsafe { CStr::from_ptr(p) }
+        .to_str()
+        .map(str::to_string)
+        .map_err(|_| format!("{what} is not UTF-8"))
+}
+
+/// Logs `message` as an error of `function` and returns fmi2Error.
+fn reject(comp: &Component, function: Function, message: &str) -> Status {
+    comp.instance.log(Status::Error, function, message);
+    Status::Error
+}
+
+/// The logger sink that calls the importer's logger with the format "%s".
+fn sink(callbacks: &Fmi2CallbackFunctions, name: &str) -> Option<Sink> {
+    let logger = callbacks.logger?;
+    let env = callbacks.component_environment;
+    let name = CString::new(name.replace('\0', " ")).unwrap_or_default();
+    Some(Box::new(move |s: Status, category: &str, message: &str| {
+        let category = CString::new(category).unwrap_or_default();
+        let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
+        // SAFETY: the importer's logger, called as FMI 2.0 specifies.
+        unsafe {
+            logger(
+                env,
+                name.as_ptr(),
+                status(s),
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            )
+        }
+    }))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Common functions
+// ---------------------------------------------------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: *const c_char,
+    fmu_type: c_int,
+    fmu_guid: *const c_char,
+    fmu_resource_location: *const c_char,
+    functions: *const Fmi2CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    catch_unwind(|| unsafe {
+        instantiate(
+            instance_name,
+            fmu_type,
+            fmu_guid,
+            fmu_resource_location,
+            functions,
+            logging_on != 0,
+        )
+    })
+    .unwrap_or(ptr::null_mut())
+}
+
+unsafe fn instantiate(
+    instance_name: *const c_char,
+    fmu_type: c_int,
+    fmu_guid: *const c_char,
+    fmu_resource_location: *const c_char,
+    functions: *const Fmi2CallbackFunctions,
+    logging_on: bool,
+) -> Fmi2Component {
+    if functions.is_null() {
+        return ptr::null_mut();
+    }
+    // Copied by value: the importer need not keep the struct alive.
+    // SAFETY: non-null, points to an fmi2CallbackFunctions (FMI contract).
+    let callbacks = unsafe { ptr::read(functions) };
+    let name = unsafe { string(instance_name, "instanceName") };
+    let logger = Logger::new(sink(&callbacks, name.as_deref().unwrap_or("")), logging_on);
+    let fail = |message: String| {
+        logger.status(Status::Error, &format!("fmi2Instantiate: {message}"));
+        ptr::null_mut()
+    };
+    let name = match name {
+        Ok(n) if !n.trim().is_empty() => n,
+        Ok(_) => return fail("instanceName must not be empty".into()),
+        Err(e) => return fail(e),
+    };
+    if fmu_type != FMI2_CO_SIMULATION {
+        return fail(format!(
+            "fmuType {fmu_type} is not supported: this FMU is Co-Simulation only (fmi2CoSimulation = 1)"
+        ));
+    }
+    match unsafe { string(fmu_guid, "fmuGUID") } {
+        Ok(g) if g == GUID => {}
+        Ok(g) => {
+            return fail(format!(
+                "fmuGUID \"{g}\" does not match the GUID of this FMU, {GUID} (wrong modelDescription.xml?)"
+            ))
+        }
+        Err(e) => return fail(e),
+    }
+    if callbacks.allocate_memory.is_none() || callbacks.free_memory.is_none() {
+        return fail(
+            "the callback functions allocateMemory and freeMemory must not be NULL".into(),
+        );
+    }
+    let resources = if fmu_resource_location.is_null() {
+        logger.status(
+            Status::Warning,
+            "fmi2Instantiate: no fmuResourceLocation: only the built-in aircraft data and files given by path are available",
+        );
+        None
+    } else {
+        let uri = match unsafe { string(fmu_resource_location, "fmuResourceLocation") } {
+            Ok(u) => u,
+            Err(e) => return fail(e),
+        };
+        match file_uri_to_path(&uri) {
+            Ok(path) => Some(path),
+            Err(e) => return fail(e),
+        }
+    };
+    let component = Box::new(Component {
+        instance: Instance::new(&name, resources, logger),
+        strings: Vec::new(),
+    });
+    Box::into_raw(component) as Fmi2Component
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(|| {
+        // SAFETY: a component of fmi2Instantiate, freed once (FMI contract).
+        drop(unsafe { Box::from_raw(c as *mut Component) });
+    });
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n_categories: usize,
+    categories: *const *const c_char,
+) -> Fmi2Status {
+    let f = Function::SetDebugLogging;
+    unsafe {
+        with_instance(c, f, |comp| {
+            let names = match slice(categories, n_categories, "categories[]").and_then(|ps| {
+                ps.iter()
+                    .map(|p| string(*p, "a category name"))
+                    .collect::<Result<Vec<_>, _>>()
+            }) {
+                Ok(n) => n,
+                Err(e) => return reject(comp, f, &e),
+            };
+            let names: Vec<&str> = names.iter().map(String::as_str).collect();
+            comp.instance.set_debug_logging(logging_on != 0, &names)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: Fmi2Component,
+    _tolerance_defined: Fmi2Boolean,
+    _tolerance: f64,
+    start_time: f64,
+    stop_time_defined: Fmi2Boolean,
+    stop_time: f64,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(c, Function::SetupExperiment, |comp| {
+            let stop = (stop_time_defined != 0).then_some(stop_time);
+            comp.instance.setup_experiment(start_time, stop)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    unsafe {
+        with_instance(c, Function::EnterInitializationMode, |comp| {
+            comp.instance.enter_initialization_mode()
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    unsafe {
+        with_instance(c, Function::ExitInitializationMode, |comp| {
+            comp.instance.exit_initialization_mode()
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+    unsafe { with_instance(c, Function::Terminate, |comp| comp.instance.terminate()) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+    unsafe { with_instance(c, Function::Reset, |comp| comp.instance.reset()) }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Getters and setters
+// ---------------------------------------------------------------------------------------------
+
+macro_rules! getter {
+    ($name:ident, $function:ident, $c_type:ty, $rust:ty, $default:expr, $method:ident, $to_c:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            nvr: usize,
+            value: *mut $c_type,
+        ) -> Fmi2Status {
+            let f = Function::$function;
+            unsafe {
+                with_instance(c, f, |comp| {
+                    let (vrs, out) = match slice(vr, nvr, "vr[]")
+                        .and_then(|v| Ok((v, slice_mut(value, nvr, "value[]")?)))
+                    {
+                        Ok(p) => p,
+                        Err(e) => return reject(comp, f, &e),
+                    };
+                    let mut values: Vec<$rust> = vec![$default; nvr];
+                    let s = comp.instance.$method(vrs, &mut values);
+                    if s <= Status::Warning {
+                        let to_c = $to_c;
+                        for (o, v) in out.iter_mut().zip(values) {
+                            *o = to_c(comp, v);
+                        }
+                    }
+                    s
+                })
+            }
+        }
+    };
+}
+
+getter!(
+    fmi2GetReal,
+    GetReal,
+    f64,
+    f64,
+    0.0,
+    get_real,
+    |_: &mut Component, v: f64| v
+);
+getter!(
+    fmi2GetInteger,
+    GetInteger,
+    c_int,
+    i32,
+    0,
+    get_integer,
+    |_: &mut Component, v: i32| v
+);
+getter!(
+    fmi2GetBoolean,
+    GetBoolean,
+    Fmi2Boolean,
+    bool,
+    false,
+    get_boolean,
+    |_: &mut Component, v: bool| Fmi2Boolean::from(v)
+);
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut *const c_char,
+) -> Fmi2Status {
+    let f = Function::GetString;
+    unsafe {
+        with_instance(c, f, |comp| {
+            let (vrs, out) = match slice(vr, nvr, "vr[]")
+                .and_then(|v| Ok((v, slice_mut(value, nvr, "value[]")?)))
+            {
+                Ok(p) => p,
+                Err(e) => return reject(comp, f, &e),
+            };
+            let mut values = vec![String::new(); nvr];
+            let s = comp.instance.get_string(vrs, &mut values);
+            if s <= Status::Warning {
+                comp.strings = values
+                    .into_iter()
+                    .map(|v| CString::new(v.replace('\0', " ")).unwrap_or_default())
+                    .collect();
+                for (o, v) in out.iter_mut().zip(&comp.strings) {
+                    *o = v.as_ptr();
+                }
+            }
+            s
+        })
+    }
+}
+
+macro_rules! setter {
+    ($name:ident, $function:ident, $c_type:ty, $method:ident, $from_c:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            nvr: usize,
+            value: *const $c_type,
+        ) -> Fmi2Status {
+            let f = Function::$function;
+            unsafe {
+                with_instance(c, f, |comp| {
+                    let values = slice(vr, nvr, "vr[]").and_then(|v| {
+                        let from_c = $from_c;
+                        let values = slice(value, nvr, "value[]")?
+                            .iter()
+                            .map(from_c)
+                            .collect::<Result<Vec<_>, String>>()?;
+                        Ok((v, values))
+                    });
+                    match values {
+                        Ok((vrs, values)) => comp.instance.$method(vrs, &values),
+                        Err(e) => reject(comp, f, &e),
+                    }
+                })
+            }
+        }
+    };
+}
+
+setter!(fmi2SetReal, SetReal, f64, set_real, |v: &f64| Ok(*v));
+setter!(
+    fmi2SetInteger,
+    SetInteger,
+    c_int,
+    set_integer,
+    |v: &c_int| Ok(*v)
+);
+setter!(
+    fmi2SetBoolean,
+    SetBoolean,
+    Fmi2Boolean,
+    set_boolean,
+    |v: &Fmi2Boolean| Ok(*v != 0)
+);
+setter!(
+    fmi2SetString,
+    SetString,
+    *const c_char,
+    set_string,
+    |v: &*const c_char| string(*v, "a string value")
+);
+
+// ---------------------------------------------------------------------------------------------
+// FMU states
+// ---------------------------------------------------------------------------------------------
+
+/// The snapshot behind an fmi2FMUstate of ours.
+unsafe fn state_box<'a>(state: Fmi2FMUstate) -> Result<&'a mut StateBox, String> {
+    if state.is_null() {
+        return Err("FMUstate is NULL".into());
+    }
+    // SAFETY: an fmi2FMUstate is one this FMU handed out (FMI contract); the tag checks it.
+    let b = unsafe { &mut *(state as *mut StateBox) };
+    if b.tag != STATE_TAG {
+        return Err("FMUstate was not created by this FMU".into());
+    }
+    Ok(b)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: Fmi2Component,
+    fmu_state: *mut Fmi2FMUstate,
+) -> Fmi2Status {
+    let f = Function::GetFMUstate;
+    unsafe {
+        with_instance(c, f, |comp| {
+            if fmu_state.is_null() {
+                return reject(comp, f, "FMUstate is NULL");
+            }
+            store_snapshot(comp, f, fmu_state, |i| i.get_fmu_state())
+        })
+    }
+}
+
+/// Put the snapshot made by `make` into `*fmu_state`: overwrite the state it points to, or a
+/// new one if it is NULL.
+unsafe fn store_snapshot(
+    comp: &mut Component,
+    f: Function,
+    fmu_state: *mut Fmi2FMUstate,
+    make: impl FnOnce(&mut Instance) -> (Status, Option<Snapshot>),
+) -> Status {
+    // SAFETY: checked non-null by the callers.
+    let existing = unsafe { *fmu_state };
+    if !existing.is_null() {
+        if let Err(e) = unsafe { state_box(existing) } {
+            return reject(comp, f, &e);
+        }
+    }
+    let (s, snapshot) = make(&mut comp.instance);
+    if let Some(snapshot) = snapshot {
+        if existing.is_null() {
+            let b = Box::new(StateBox {
+                tag: STATE_TAG,
+                snapshot,
+            });
+            unsafe { *fmu_state = Box::into_raw(b) as Fmi2FMUstate };
+        } else {
+            unsafe { state_box(existing) }
+                .expect("checked above")
+                .snapshot = snapshot;
+        }
+    }
+    s
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, fmu_state: Fmi2FMUstate) -> Fmi2Status {
+    let f = Function::SetFMUstate;
+    unsafe {
+        with_instance(c, f, |comp| match state_box(fmu_state) {
+            Ok(b) => comp.instance.set_fmu_state(&b.snapshot),
+            Err(e) => reject(comp, f, &e),
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: Fmi2Component,
+    fmu_state: *mut Fmi2FMUstate,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(c, Function::FreeFMUstate, |comp| {
+            comp.instance.state_function(Function::FreeFMUstate, || {
+                if fmu_state.is_null() || (*fmu_state).is_null() {
+                    return Ok(());
+                }
+                state_box(*fmu_state)?;
+                drop(Box::from_raw(*fmu_state as *mut StateBox));
+                *fmu_state = ptr::null_mut();
+                Ok(())
+            })
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    fmu_state: Fmi2FMUstate,
+    size: *mut usize,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(c, Function::SerializedFMUstateSize, |comp| {
+            comp.instance
+                .state_function(Function::SerializedFMUstateSize, || {
+                    let b = state_box(fmu_state)?;
+                    if size.is_null() {
+                        return Err("size is NULL".into());
+                    }
+                    *size = to_bytes(&b.snapshot).len();
+                    Ok(())
+                })
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    fmu_state: Fmi2FMUstate,
+    serialized_state: *mut c_char,
+    size: usize,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(c, Function::SerializeFMUstate, |comp| {
+            comp.instance.state_function(Function::SerializeFMUstate, || {
+                let bytes = to_bytes(&state_box(fmu_state)?.snapshot);
+                if bytes.len() != size {
+                    return Err(format!(
+                        "size is {size}, the serialized state has {} bytes (fmi2SerializedFMUstateSize)",
+                        bytes.len()
+                    ));
+                }
+                let out = slice_mut(serialized_state as *mut u8, size, "serializedState")?;
+                out.copy_from_slice(&bytes);
+                Ok(())
+            })
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    serialized_state: *const c_char,
+    size: usize,
+    fmu_state: *mut Fmi2FMUstate,
+) -> Fmi2Status {
+    let f = Function::DeSerializeFMUstate;
+    unsafe {
+        with_instance(c, f, |comp| {
+            if fmu_state.is_null() {
+                return reject(comp, f, "FMUstate is NULL");
+            }
+            let bytes = match slice(serialized_state as *const u8, size, "serializedState") {
+                Ok(b) => b,
+                Err(e) => return reject(comp, f, &e),
+            };
+            store_snapshot(comp, f, fmu_state, |i| i.deserialize_fmu_state(bytes))
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Unsupported optional functions
+// ---------------------------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: Fmi2Component,
+    _v_unknown_ref: *const Fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known_ref: *const Fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const f64,
+    _dv_unknown: *mut f64,
+) -> Fmi2Status {
+    let f = Function::GetDirectionalDerivative;
+    unsafe {
+        with_instance(c, f, |comp| {
+            comp.instance
+                .unsupported(f, "providesDirectionalDerivative is false")
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: Fmi2Component,
+    _vr: *const Fmi2ValueReference,
+    _nvr: usize,
+    _order: *const c_int,
+    _value: *const f64,
+) -> Fmi2Status {
+    let f = Function::SetRealInputDerivatives;
+    unsafe {
+        with_instance(c, f, |comp| {
+            comp.instance
+                .unsupported(f, "canInterpolateInputs is false")
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: Fmi2Component,
+    _vr: *const Fmi2ValueReference,
+    _nvr: usize,
+    _order: *const c_int,
+    _value: *mut f64,
+) -> Fmi2Status {
+    let f = Function::GetRealOutputDerivatives;
+    unsafe {
+        with_instance(c, f, |comp| {
+            comp.instance
+                .unsupported(f, "maxOutputDerivativeOrder is 0")
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+    let f = Function::CancelStep;
+    unsafe {
+        with_instance(c, f, |comp| {
+            comp.instance
+                .unsupported(f, "fmi2DoStep never returns fmi2Pending")
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Co-simulation
+// ---------------------------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    current_communication_point: f64,
+    communication_step_size: f64,
+    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(c, Function::DoStep, |comp| {
+            comp.instance
+                .do_step(current_communication_point, communication_step_size)
+        })
+    }
+}
+
+/// The status kind, or an error naming the raw value.
+fn kind(comp: &Component, f: Function, raw: c_int) -> Result<StatusKind, Status> {
+    StatusKind::from_raw(raw)
+        .ok_or_else(|| reject(comp, f, &format!("unknown fmi2StatusKind {raw}")))
+}
+
+macro_rules! status_getter {
+    ($name:ident, $function:ident, $c_type:ty, |$comp:ident, $kind:ident, $value:ident| $body:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: Fmi2Component,
+            raw_kind: c_int,
+            value: *mut $c_type,
+        ) -> Fmi2Status {
+            let f = Function::$function;
+            unsafe {
+                with_instance(c, f, |$comp| {
+                    if value.is_null() {
+                        return reject($comp, f, "value is NULL");
+                    }
+                    let $kind = match kind($comp, f, raw_kind) {
+                        Ok(k) => k,
+                        Err(s) => return s,
+                    };
+                    let $value = &mut *value;
+                    $body
+                })
+            }
+        }
+    };
+}
+
+status_getter!(fmi2GetStatus, GetStatus, Fmi2Status, |comp, k, _v| comp
+    .instance
+    .get_other_status(Function::GetStatus, k));
+status_getter!(
+    fmi2GetIntegerStatus,
+    GetIntegerStatus,
+    c_int,
+    |comp, k, _v| comp
+        .instance
+        .get_other_status(Function::GetIntegerStatus, k)
+);
+status_getter!(
+    fmi2GetStringStatus,
+    GetStringStatus,
+    *const c_char,
+    |comp, k, _v| comp.instance.get_other_status(Function::GetStringStatus, k)
+);
+status_getter!(fmi2GetRealStatus, GetRealStatus, f64, |comp, k, v| comp
+    .instance
+    .get_real_status(k, v));
+status_getter!(
+    fmi2GetBooleanStatus,
+    GetBooleanStatus,
+    Fmi2Boolean,
+    |comp, k, v| {
+        let mut b = false;
+        let s = comp.instance.get_boolean_status(k, &mut b);
+        if s <= Status::Warning {
+            *v = Fmi2Boolean::from(b);
+        }
+        s
+    }
+);
+
+#[cfg(test)]
+mod tests;
