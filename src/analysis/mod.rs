@@ -1,4 +1,8 @@
 //! Analysis on top of the physics: trim (freeze/float Newton-Raphson, periodic trim of the real
 //! blades) and linearization (DESIGN.md 4 and 5). Plain Rust; the FMU and the CLI call it.
 
+pub mod condition;
 pub mod passage;
+pub mod periodic;
+pub mod problem;
+pub mod trim;

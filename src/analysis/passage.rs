@@ -4,6 +4,12 @@
 //! T = 2 pi / (N Omega). Over one passage from x(0) the mean state derivative is exactly
 //! (x(T) - x(0)) / T; mean states and outputs are taken by the trapezoidal rule on the RK4
 //! samples, which is exact for every harmonic below the sample rate.
+//!
+//! One passage later blade k sits where blade k + 1 was, so the multi-blade coordinates
+//! repeat, except the differential coordinate `betad` = (1/N) sum (-1)^k beta_k of an even-N
+//! rotor, which changes sign: on the periodic orbit betad(t + T) = -betad(t). The passage
+//! therefore compares x(0) with the relabelled end state S x(T) (S flips betad and its rate),
+//! whose fixed point is the periodic orbit.
 
 use crate::physics::integrator::rk4_step;
 use crate::physics::model::{Controls, Model, ModelError};
@@ -21,9 +27,11 @@ pub struct Passage {
     pub x_start: Vec<f64>,
     /// x(T).
     pub x_end: Vec<f64>,
+    /// S x(T): x(T) with the blades relabelled by one passage (see the module doc).
+    pub x_relabelled: Vec<f64>,
     /// Mean of x over [0, T].
     pub mean_state: Vec<f64>,
-    /// (x(T) - x(0)) / T: the mean state derivative.
+    /// (S x(T) - x(0)) / T: the mean state derivative.
     pub mean_derivative: Vec<f64>,
     /// Mean of every output over [0, T] in `Output::ALL` order, when asked for.
     pub mean_outputs: Option<Vec<f64>>,
@@ -40,6 +48,17 @@ pub fn passage_steps(model: &Model) -> usize {
     let rotor = &model.rotors[0];
     let passage_deg = 360.0 / rotor.blades as f64;
     (passage_deg / PASSAGE_STEP_DEG - 1e-9).ceil().max(1.0) as usize
+}
+
+/// Indices of the states that change sign when the blades are relabelled by one passage: the
+/// differential flap coordinate and its rate of every even-N main rotor.
+pub fn sign_flipped_states(model: &Model) -> Vec<usize> {
+    model
+        .slots
+        .iter()
+        .filter(|s| s.blades % 2 == 0)
+        .flat_map(|s| [s.flap + s.blades - 1, s.flap_rate + s.blades - 1])
+        .collect()
 }
 
 /// Simulate one blade passage from `x0` with controls `u`; `with_outputs` also averages y.
@@ -82,7 +101,15 @@ pub fn simulate_passage(
         }
     }
     let scale = 1.0 / steps as f64;
-    let mean_derivative = x.iter().zip(x0).map(|(e, s)| (e - s) / period).collect();
+    let mut x_relabelled = x.clone();
+    for i in sign_flipped_states(model) {
+        x_relabelled[i] = -x_relabelled[i];
+    }
+    let mean_derivative = x_relabelled
+        .iter()
+        .zip(x0)
+        .map(|(e, s)| (e - s) / period)
+        .collect();
     Ok(Passage {
         period,
         steps,
@@ -91,6 +118,7 @@ pub fn simulate_passage(
         mean_derivative,
         mean_outputs: sum_y.map(|s| s.iter().map(|v| v * scale).collect()),
         x_end: x,
+        x_relabelled,
     })
 }
 

@@ -1,0 +1,74 @@
+//! The periodic trim of the real blades (DESIGN.md 4, the seed paper's "base model" trim).
+//!
+//! The real-blade model is periodic with the blade passage T = 2 pi / (N Omega), so it has no
+//! equilibrium, only a periodic orbit. Residuals are the mean state derivatives over one passage
+//! simulated from the current guess, (x(T) - x(0)) / T, and the passage means of frozen
+//! outputs; the Jacobian takes one such simulation per floated unknown (finite-horizon
+//! derivatives). After each update the floated body states are phase-adjusted: the Newton
+//! step is added to x(T) instead of x(0), i.e. x_j <- (mean_j + dx_j) + x_j(T) - mean_j, so
+//! the next start lies on the orbit with the corrected mean. The rotor flap and inflow states
+//! take the plain Newton update of their initial values: their passage is much shorter than
+//! their time constant, and moving them to x(T) would feed back the (M - P) transient of the
+//! passage and slow the iteration down.
+
+use crate::analysis::passage::simulate_passage;
+use crate::analysis::problem::{TrimProblem, Unknown};
+use crate::analysis::trim::{Evaluated, Evaluator, TrimMethod, TrimPoint};
+use crate::physics::model::{body_index, Model, ModelError};
+
+/// Finite-horizon residuals of the real-blade model.
+pub(crate) struct PeriodicEvaluator<'a> {
+    model: &'a Model,
+    /// States whose start is phase-adjusted: the floated body states.
+    phase_adjusted: Vec<usize>,
+}
+
+impl<'a> PeriodicEvaluator<'a> {
+    pub fn new(model: &'a Model, problem: &TrimProblem) -> Self {
+        let phase_adjusted = problem
+            .floated
+            .iter()
+            .filter_map(|u| match *u {
+                Unknown::State(i) if i < body_index::COUNT => Some(i),
+                _ => None,
+            })
+            .collect();
+        PeriodicEvaluator {
+            model,
+            phase_adjusted,
+        }
+    }
+
+    /// |S x(T) - x(0)| over the rotor flap, flap-rate and inflow states, from `point` (S: the
+    /// one-passage relabelling of [`crate::analysis::passage`]).
+    pub fn periodicity_error(&self, point: &TrimPoint) -> Result<f64, ModelError> {
+        let p = simulate_passage(self.model, &point.state, &point.controls, false)?;
+        let mut sum = 0.0;
+        for s in &self.model.slots {
+            for i in (s.flap..s.flap + 2 * s.blades).chain(s.inflow..s.inflow + 3) {
+                sum += (p.x_relabelled[i] - p.x_start[i]).powi(2);
+            }
+        }
+        Ok(sum.sqrt())
+    }
+}
+
+impl Evaluator for PeriodicEvaluator<'_> {
+    fn evaluate(&self, point: &TrimPoint, with_outputs: bool) -> Result<Evaluated, ModelError> {
+        let p = simulate_passage(self.model, &point.state, &point.controls, with_outputs)?;
+        let mut base = point.state.clone();
+        for &i in &self.phase_adjusted {
+            base[i] = p.x_end[i];
+        }
+        Ok(Evaluated {
+            derivatives: p.mean_derivative,
+            outputs: p.mean_outputs.unwrap_or_default(),
+            mean_state: p.mean_state,
+            base,
+        })
+    }
+
+    fn method(&self) -> TrimMethod {
+        TrimMethod::Periodic
+    }
+}

@@ -1,0 +1,303 @@
+//! Trim (DESIGN.md 4): the virtual-blade freeze/float trim over the speed range, the periodic
+//! trim of the real blades, their agreement, the presets' physics and the failure reports.
+
+mod common;
+
+use common::deg;
+use rotorcraft::analysis::condition::{FlightCondition, KNOT};
+use rotorcraft::analysis::problem::{Equation, Quantity, TrimProblem, Unknown};
+use rotorcraft::analysis::trim::{
+    solve_with, trim, trim_by_continuation, TrimError, TrimMethod, TrimOptions, TrimReport,
+};
+use rotorcraft::physics::model::body_index;
+use rotorcraft::physics::output_names::Output;
+use rotorcraft::Model;
+
+fn trimmed(aircraft: &str, n_v: usize, c: &FlightCondition) -> (Model, TrimReport) {
+    let model = Model::load(aircraft, n_v).unwrap();
+    let r = trim(&model, c, &TrimOptions::default())
+        .unwrap_or_else(|e| panic!("{aircraft} N_V = {n_v} at {:.0} kt: {e}", c.airspeed / KNOT));
+    (model, r)
+}
+
+fn assert_all_residuals_small(r: &TrimReport, what: &str) {
+    assert!(r.residual < 1e-8, "{what}: residual {:e}", r.residual);
+    for (name, v) in &r.equations {
+        assert!(v.abs() < 1e-8, "{what}: {name} = {v:e}");
+    }
+}
+
+/// Item 3: every speed 0..140 kt in 10 kt steps, both aircraft, N_V = N, 2N, 3N, from the
+/// same physics-based default start (no per-speed guesses, no continuation needed).
+#[test]
+fn virtual_blade_trim_converges_over_the_speed_range() {
+    for (aircraft, n) in [("bo105", 4), ("aw09", 5)] {
+        for n_v in [n, 2 * n, 3 * n] {
+            let model = Model::load(aircraft, n_v).unwrap();
+            for kt in (0..=140).step_by(10) {
+                let c = FlightCondition::level(kt as f64 * KNOT, 300.0);
+                let r = trim(&model, &c, &TrimOptions::default())
+                    .unwrap_or_else(|e| panic!("{aircraft} N_V = {n_v} at {kt} kt: {e}"));
+                assert_eq!(r.method, TrimMethod::Virtual);
+                assert_all_residuals_small(&r, &format!("{aircraft} N_V = {n_v} {kt} kt"));
+                // The trimmed state really is an equilibrium of f: all body derivatives vanish.
+                let f = model.derivatives(&r.point.state, &r.point.controls);
+                for (i, d) in f.iter().enumerate().take(body_index::THETA + 1) {
+                    assert!(d.abs() < 1e-8, "{aircraft} {kt} kt: f[{i}] = {d:e}");
+                }
+                assert!((r.output(Output::Airspeed) - c.airspeed).abs() < 1e-8);
+            }
+        }
+    }
+}
+
+/// Item 4: the periodic trim of the real blades converges; the start state lies on the
+/// periodic orbit (rotor periodicity error tiny) and its mean derivatives vanish.
+#[test]
+fn periodic_trim_of_real_blades_converges() {
+    for aircraft in ["bo105", "aw09"] {
+        for kt in [0.0, 60.0, 120.0] {
+            let (_, r) = trimmed(aircraft, 0, &FlightCondition::level(kt * KNOT, 300.0));
+            assert_eq!(r.method, TrimMethod::Periodic);
+            assert_all_residuals_small(&r, &format!("{aircraft} real {kt} kt"));
+            let periodicity = r
+                .periodicity_error
+                .expect("periodic trim reports periodicity");
+            // |S x(T) - x(0)| = T |mean derivative| <= T * 1e-8 per state.
+            assert!(
+                periodicity < 1e-8,
+                "{aircraft} {kt} kt: periodicity {periodicity:e}"
+            );
+        }
+    }
+}
+
+/// The real-blade periodic orbit carries the N/rev oscillation: the start state differs from
+/// the passage mean (the phase-adjusted start is not the mean), yet the mean is what is trimmed.
+#[test]
+fn periodic_trim_start_lies_on_the_orbit_not_at_its_mean() {
+    let (_, r) = trimmed("bo105", 0, &FlightCondition::level(100.0 * KNOT, 0.0));
+    let w0 = r.point.state[body_index::W];
+    let w_mean = r.mean_state[body_index::W];
+    assert!(
+        (w0 - w_mean).abs() > 1e-7,
+        "w(0) {w0} equals its mean {w_mean}"
+    );
+    assert!((r.output(Output::Airspeed) - 100.0 * KNOT).abs() < 1e-8);
+}
+
+/// The periodic trim's mean controls agree with the N_V = 3N trim within 0.2 deg (AW09).
+#[test]
+fn periodic_and_virtual_trims_agree_for_the_aw09() {
+    for kt in [0.0, 60.0, 120.0] {
+        let c = FlightCondition::level(kt * KNOT, 300.0);
+        let (_, real) = trimmed("aw09", 0, &c);
+        let (_, virt) = trimmed("aw09", 15, &c);
+        let (a, b) = (
+            real.point.controls.to_array(),
+            virt.point.controls.to_array(),
+        );
+        for k in 0..4 {
+            let diff = (a[k] - b[k]).abs();
+            assert!(
+                diff < deg(0.2),
+                "aw09 {kt} kt control {k}: {:.3} deg apart",
+                diff.to_degrees()
+            );
+        }
+        for o in [Output::Phi, Output::Theta, Output::Beta1c, Output::Beta1s] {
+            let diff = (real.output(o) - virt.output(o)).abs();
+            assert!(
+                diff < deg(0.2),
+                "aw09 {kt} kt {}: {:.3} deg apart",
+                o.name(),
+                diff.to_degrees()
+            );
+        }
+    }
+}
+
+/// Bo105 hover against NASA CR-3144 (DESIGN.md 9, 2096 kg against our 2200 kg): collective
+/// 14.3 deg, tail rotor 10.2 deg, pitch +2.6 deg, roll -3.0 deg.
+#[test]
+fn bo105_hover_trim_is_near_the_published_one() {
+    let (_, r) = trimmed("bo105", 8, &FlightCondition::level(0.0, 0.0));
+    let u = r.point.controls;
+    let close = |what: &str, got: f64, published: f64, tol: f64| {
+        assert!(
+            (got.to_degrees() - published).abs() < tol,
+            "{what}: {:.2} deg vs {published}",
+            got.to_degrees()
+        );
+    };
+    close("collective", u.theta0, 14.3, 1.5);
+    close("tail-rotor collective", u.theta0tr, 10.2, 2.0);
+    close("pitch attitude", r.output(Output::Theta), 2.6, 1.5);
+    close("roll attitude", r.output(Output::Phi), -3.0, 1.5);
+}
+
+/// Climb: the extra power is about the work against gravity, W V_c (momentum theory gives
+/// slightly less than W V_c for the induced part at moderate speed; fuselage drag changes little).
+#[test]
+fn climb_power_matches_the_rate_of_climb() {
+    let v = 60.0 * KNOT;
+    let (m, level) = trimmed("bo105", 8, &FlightCondition::level(v, 0.0));
+    let gamma = deg(5.0);
+    let (_, climb) = trimmed("bo105", 8, &FlightCondition::climb(v, 0.0, gamma));
+    assert_all_residuals_small(&climb, "climb");
+    assert!((climb.output(Output::Gamma) - gamma).abs() < 1e-9);
+    let work = m.body.mass * m.gravity * v * gamma.sin();
+    let extra = climb.output(Output::Power) - level.output(Output::Power);
+    assert!(
+        (0.8..1.2).contains(&(extra / work)),
+        "extra power {extra:.0} W vs W Vc {work:.0} W"
+    );
+    // Descent needs less power.
+    let (_, descent) = trimmed("bo105", 8, &FlightCondition::climb(v, 0.0, -gamma));
+    assert!(descent.output(Output::Power) < level.output(Output::Power));
+}
+
+/// Coordinated turn: bank angle tan(phi) = V psi_dot / g for a lift vector in the plane of
+/// symmetry (the tail-rotor side force bends it slightly), right turn = right bank.
+#[test]
+fn coordinated_turn_banks_by_v_omega_over_g() {
+    let v = 80.0 * KNOT;
+    let rate = deg(6.0);
+    let (m, r) = trimmed("aw09", 10, &FlightCondition::turn(v, 0.0, rate));
+    assert_all_residuals_small(&r, "turn");
+    let expected = (v * rate / m.gravity).atan();
+    let phi = r.output(Output::Phi);
+    assert!(
+        (phi - expected).abs() < deg(2.0),
+        "bank {:.2} deg vs {:.2}",
+        phi.to_degrees(),
+        expected.to_degrees()
+    );
+    assert!(r.output(Output::Beta).abs() < 1e-9);
+    // The turn needs more power than level flight at the same speed (load factor 1/cos(phi)).
+    let (_, level) = trimmed("aw09", 10, &FlightCondition::level(v, 0.0));
+    assert!(r.output(Output::Power) > level.output(Output::Power));
+    // A left turn mirrors it approximately.
+    let (_, left) = trimmed("aw09", 10, &FlightCondition::turn(v, 0.0, -rate));
+    assert!(left.output(Output::Phi) < -deg(10.0));
+}
+
+/// Pull-up: the rotor carries the load factor n = 1 + V q / g.
+#[test]
+fn pull_up_thrust_follows_the_load_factor() {
+    let v = 80.0 * KNOT;
+    let q = deg(5.0);
+    let (m, level) = trimmed("bo105", 8, &FlightCondition::level(v, 0.0));
+    let (_, r) = trimmed("bo105", 8, &FlightCondition::pull_up(v, 0.0, q));
+    assert_all_residuals_small(&r, "pull-up");
+    assert!((r.output(Output::Q) - q).abs() < 1e-9);
+    let n = 1.0 + v * q / m.gravity;
+    let ratio = r.output(Output::Thrust) / level.output(Output::Thrust);
+    assert!(
+        (ratio - n).abs() < 0.05 * n,
+        "thrust ratio {ratio:.3} vs load factor {n:.3}"
+    );
+    assert!(r.point.controls.theta0 > level.point.controls.theta0);
+}
+
+/// Steady heading sideslip: v = V sin(beta) and the heading stays; the fuselage side force of a
+/// positive sideslip (wind from the right, pushing left) is held by banking right.
+#[test]
+fn heading_sideslip_trims_with_bank_into_the_wind() {
+    let v = 60.0 * KNOT;
+    let beta = deg(5.0);
+    let (_, r) = trimmed("bo105", 8, &FlightCondition::sideslip(v, 0.0, beta));
+    let (_, level) = trimmed("bo105", 8, &FlightCondition::level(v, 0.0));
+    assert_all_residuals_small(&r, "sideslip");
+    assert!((r.output(Output::Beta) - beta).abs() < 1e-9);
+    assert!(r.output(Output::Phi) > level.output(Output::Phi));
+}
+
+/// Continuation from hover (the fallback of `trim`) reaches the same trim as the direct solve.
+#[test]
+fn continuation_from_hover_reaches_the_direct_trim() {
+    let model = Model::load("bo105", 4).unwrap();
+    let c = FlightCondition::level(140.0 * KNOT, 0.0);
+    let direct = trim(&model, &c, &TrimOptions::default()).unwrap();
+    let walked = trim_by_continuation(&model, &c, &TrimOptions::default()).unwrap();
+    assert_all_residuals_small(&walked, "continuation");
+    assert!(walked.iterations > direct.iterations);
+    for (a, b) in direct.point.state.iter().zip(&walked.point.state) {
+        assert!((a - b).abs() < 1e-7, "{a} vs {b}");
+    }
+    let (a, b) = (
+        direct.point.controls.to_array(),
+        walked.point.controls.to_array(),
+    );
+    for k in 0..4 {
+        assert!((a[k] - b[k]).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn bad_conditions_are_named() {
+    let model = Model::load("aw09", 5).unwrap();
+    let cases = [
+        (FlightCondition::level(-1.0, 0.0), "airspeed"),
+        (FlightCondition::level(200.0 * KNOT, 0.0), "airspeed"),
+        (
+            FlightCondition::level(f64::NAN, 0.0),
+            "airspeed is not finite",
+        ),
+        (FlightCondition::level(30.0, 20000.0), "altitude"),
+        (FlightCondition::climb(30.0, 0.0, deg(60.0)), "gamma"),
+        (
+            FlightCondition {
+                turn_rate: 0.1,
+                ..FlightCondition::pull_up(30.0, 0.0, 0.1)
+            },
+            "turn and a pull-up",
+        ),
+    ];
+    for (c, needle) in cases {
+        let e = trim(&model, &c, &TrimOptions::default()).unwrap_err();
+        assert!(matches!(e, TrimError::Condition(_)), "{e}");
+        assert!(e.to_string().contains(needle), "{e} does not name {needle}");
+    }
+}
+
+#[test]
+fn non_convergence_names_the_equations() {
+    let model = Model::load("bo105", 4).unwrap();
+    let c = FlightCondition::level(0.0, 0.0);
+    let opts = TrimOptions {
+        max_iterations: 1,
+        ..TrimOptions::default()
+    };
+    let e = trim(&model, &c, &opts).unwrap_err();
+    let msg = e.to_string();
+    assert!(matches!(e, TrimError::NotConverged { .. }), "{msg}");
+    assert!(
+        msg.contains("did not converge in 1 iterations") && msg.contains("d("),
+        "{msg}"
+    );
+    assert!(!msg.contains('\n'));
+}
+
+/// A freeze/float problem whose floated heading affects nothing: the singular Jacobian is
+/// reported with the unknown that causes it.
+#[test]
+fn singular_jacobian_names_its_cause() {
+    let model = Model::load("bo105", 4).unwrap();
+    let c = FlightCondition::level(30.0, 0.0);
+    let mut problem = TrimProblem::for_condition(&model, &c);
+    problem.floated.push(Unknown::State(body_index::PSI));
+    problem.frozen.push(Equation {
+        quantity: Quantity::Output(Output::Altitude),
+        target: 0.0,
+    });
+    let start = rotorcraft::analysis::problem::default_start(&model, &c);
+    let e = solve_with(&model, &problem, start, &TrimOptions::default()).unwrap_err();
+    assert!(matches!(e, TrimError::Singular(_)), "{e}");
+    assert!(e.to_string().contains("'psi'"), "{e}");
+    // A non-square problem is rejected before any evaluation.
+    problem.frozen.pop();
+    let start = rotorcraft::analysis::problem::default_start(&model, &c);
+    let e = solve_with(&model, &problem, start, &TrimOptions::default()).unwrap_err();
+    assert!(e.to_string().contains("must be equal"), "{e}");
+}
