@@ -51,13 +51,17 @@ fn virtual_blade_trim_converges_over_the_speed_range() {
     }
 }
 
-/// Item 4: the periodic trim of the real blades converges; the start state lies on the
-/// periodic orbit (rotor periodicity error tiny) and its mean derivatives vanish.
+/// Item 4: the periodic trim of the real blades converges at the same speeds, 0..140 kt; the
+/// start state lies on the periodic orbit (rotor periodicity error tiny) and its mean
+/// derivatives vanish.
 #[test]
 fn periodic_trim_of_real_blades_converges() {
     for aircraft in ["bo105", "aw09"] {
-        for kt in [0.0, 60.0, 120.0] {
-            let (_, r) = trimmed(aircraft, 0, &FlightCondition::level(kt * KNOT, 300.0));
+        let model = Model::load(aircraft, 0).unwrap();
+        for kt in (0..=140).step_by(10) {
+            let c = FlightCondition::level(kt as f64 * KNOT, 300.0);
+            let r = trim(&model, &c, &TrimOptions::default())
+                .unwrap_or_else(|e| panic!("{aircraft} real blades at {kt} kt: {e}"));
             assert_eq!(r.method, TrimMethod::Periodic);
             assert_all_residuals_small(&r, &format!("{aircraft} real {kt} kt"));
             let periodicity = r
@@ -69,6 +73,29 @@ fn periodic_trim_of_real_blades_converges() {
                 "{aircraft} {kt} kt: periodicity {periodicity:e}"
             );
         }
+    }
+}
+
+/// Without phase adjustment the Newton iteration on x(0) reaches the same orbit, quadratically.
+#[test]
+fn periodic_trim_without_phase_adjustment_reaches_the_same_orbit() {
+    let model = Model::load("aw09", 0).unwrap();
+    let c = FlightCondition::level(90.0 * KNOT, 0.0);
+    let paper = trim(&model, &c, &TrimOptions::default()).unwrap();
+    let plain_options = TrimOptions {
+        phase_adjustment: false,
+        ..TrimOptions::default()
+    };
+    let plain = trim(&model, &c, &plain_options).unwrap();
+    assert_all_residuals_small(&plain, "plain Newton");
+    assert!(
+        plain.iterations < paper.iterations,
+        "{} vs {}",
+        plain.iterations,
+        paper.iterations
+    );
+    for (i, (a, b)) in paper.point.state.iter().zip(&plain.point.state).enumerate() {
+        assert!((a - b).abs() < 1e-6, "state {i}: {a} vs {b}");
     }
 }
 

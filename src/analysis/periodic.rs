@@ -10,6 +10,13 @@
 //! take the plain Newton update of their initial values: their passage is much shorter than
 //! their time constant, and moving them to x(T) would feed back the (M - P) transient of the
 //! passage and slow the iteration down.
+//!
+//! Measured (bo105 and aw09, 0/60/120 kt, tests/trim.rs): with phase adjustment the iteration
+//! converges linearly, 7 to 11 iterations to 1e-8; the error left after each update is
+//! (M - I) e for the body states, M the one-passage monodromy. Without it (Newton step added to
+//! x(0), `TrimOptions::phase_adjustment = false`) it converges quadratically in 4 iterations
+//! to the same orbit, since the unknowns are then exactly the initial states whose
+//! finite-horizon Jacobian is built.
 
 use crate::analysis::passage::simulate_passage;
 use crate::analysis::problem::{TrimProblem, Unknown};
@@ -24,12 +31,13 @@ pub(crate) struct PeriodicEvaluator<'a> {
 }
 
 impl<'a> PeriodicEvaluator<'a> {
-    pub fn new(model: &'a Model, problem: &TrimProblem) -> Self {
+    /// `phase_adjustment` false: no state is phase-adjusted (plain Newton on x(0)).
+    pub fn new(model: &'a Model, problem: &TrimProblem, phase_adjustment: bool) -> Self {
         let phase_adjusted = problem
             .floated
             .iter()
             .filter_map(|u| match *u {
-                Unknown::State(i) if i < body_index::COUNT => Some(i),
+                Unknown::State(i) if phase_adjustment && i < body_index::COUNT => Some(i),
                 _ => None,
             })
             .collect();

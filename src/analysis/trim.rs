@@ -47,6 +47,10 @@ pub struct TrimOptions {
     /// Start point; `None` uses [`default_start`] and, if that fails above 10 kt, continuation
     /// from hover in steps of at most 10 kt, each speed starting from the previous trim.
     pub start: Option<TrimPoint>,
+    /// Periodic trim only: phase-adjust the floated body states after each update, as the seed
+    /// paper does (default). Without it the Newton step is added to x(0), which converges
+    /// quadratically to the same orbit in fewer passages (see `crate::analysis::periodic`).
+    pub phase_adjustment: bool,
 }
 
 impl Default for TrimOptions {
@@ -55,6 +59,7 @@ impl Default for TrimOptions {
             tolerance: 1e-8,
             max_iterations: 40,
             start: None,
+            phase_adjustment: true,
         }
     }
 }
@@ -261,7 +266,7 @@ pub fn solve_with(
             solve(model, problem, &InstantEvaluator { model }, start, options)?
         }
         BladeMode::Real => {
-            let ev = PeriodicEvaluator::new(model, problem);
+            let ev = PeriodicEvaluator::new(model, problem, options.phase_adjustment);
             let mut r = solve(model, problem, &ev, start, options)?;
             r.periodicity_error = Some(ev.periodicity_error(&r.point)?);
             r
