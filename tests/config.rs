@@ -255,7 +255,18 @@ fn negative_radius_is_rejected() {
 fn one_blade_is_rejected() {
     let e = parse_err(&bo105_with("blades = 4", "blades = 1"));
     assert_eq!(e.key, "main_rotor[0].blades");
-    assert!(e.problem.contains("at least 2"), "{e}");
+    assert!(e.problem.contains("2 to 16 blades, got 1"), "{e}");
+    // So is an absurd count (it would allocate N x N multi-blade matrices).
+    let e = parse_err(&bo105_with("blades = 4", "blades = 1000000"));
+    assert_eq!(e.key, "main_rotor[0].blades");
+    assert!(e.problem.contains("got 1000000"), "{e}");
+}
+
+#[test]
+fn implausibly_small_lengths_are_rejected() {
+    let e = parse_err(&bo105_with("radius = 0.95", "radius = 1e-300"));
+    assert_eq!(e.key, "tail_rotor.radius");
+    assert!(e.problem.contains("implausible"), "{e}");
 }
 
 #[test]
@@ -329,7 +340,7 @@ fn radial_stations_out_of_range_are_rejected() {
 fn tail_rotor_needs_two_blades_and_a_unit_axis() {
     let e = parse_err(&bo105_with("blades = 2", "blades = 1"));
     assert_eq!(e.key, "tail_rotor.blades");
-    assert!(e.problem.contains("at least 2"), "{e}");
+    assert!(e.problem.contains("2 to 16 blades"), "{e}");
     let e = parse_err(&bo105_with(
         "thrust_axis = [0.0, 1.0, 0.0]",
         "thrust_axis = [0.0, 0.5, 0.0]",

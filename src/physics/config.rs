@@ -380,6 +380,13 @@ fn one_line(message: &str) -> String {
 /// Largest deviation of `|tail_rotor.thrust_axis|` from 1.
 const UNIT_LENGTH_TOLERANCE: f64 = 1e-6;
 
+/// Magnitudes a positive physical quantity may take (SI): outside them a value is a typo or a
+/// unit mix-up, and the model's arithmetic would under- or overflow.
+const POSITIVE_RANGE: (f64, f64) = (1e-6, 1e9);
+
+/// Largest blade count of a rotor (main or tail).
+pub const MAX_BLADES: usize = 16;
+
 /// Allowed number of radial stations per blade.
 const RADIAL_STATIONS: std::ops::RangeInclusive<usize> = 2..=64;
 
@@ -410,10 +417,13 @@ impl Check<'_> {
 
     fn positive(&self, key: &str, value: f64) -> Result<(), ConfigError> {
         self.finite(key, value)?;
-        if value > 0.0 {
-            Ok(())
-        } else {
+        let (low, high) = POSITIVE_RANGE;
+        if value <= 0.0 {
             Err(self.fail(key, format!("must be positive, got {value}")))
+        } else if !(low..=high).contains(&value) {
+            Err(self.fail(key, format!("{value} is implausible: a positive quantity in SI units lies between {low:e} and {high:e}")))
+        } else {
+            Ok(())
         }
     }
 
@@ -427,12 +437,12 @@ impl Check<'_> {
     }
 
     fn blades(&self, key: &str, blades: usize) -> Result<(), ConfigError> {
-        if blades >= 2 {
+        if (2..=MAX_BLADES).contains(&blades) {
             Ok(())
         } else {
             Err(self.fail(
                 key,
-                format!("a rotor needs at least 2 blades, got {blades}"),
+                format!("a rotor needs 2 to {MAX_BLADES} blades, got {blades}"),
             ))
         }
     }
@@ -448,7 +458,7 @@ impl AircraftConfig {
     /// lift_slope/cl_max/flap_inertia, tail-rotor radius/chord/omega/lift_slope, surface
     /// area/lift_slope/cl_max, fuselage reference_speed/reference_density/valid_angle
     /// positive; drag coefficients, flap_spring, hinge_offset and fuselage scale not
-    /// negative; hinge_offset < radius; at least 2 blades per rotor; 0 <= root_cutout < 1
+    /// negative; hinge_offset < radius; 2 to MAX_BLADES blades per rotor; 0 <= root_cutout < 1
     /// with the root cutout outboard of the flap hinge; root_cutout < tip_loss <= 1;
     /// radial_stations in 2..=64; a unit tail-rotor thrust axis; at least one main rotor
     /// with unique, non-empty names; Ixx Izz - Ixz^2 > 0.

@@ -73,7 +73,7 @@ impl TailRotor {
             let step = h / dh;
             // Damped: never move more than half the current magnitude plus a small floor.
             let limit = 0.5 * l.abs() + 0.01;
-            l -= step.clamp(-limit, limit);
+            l -= step.max(-limit).min(limit); // NaN-safe: a NaN step stays NaN and is reported
             if step.abs() < 1e-13 {
                 break;
             }

@@ -43,7 +43,11 @@ impl BladeMode {
     }
 }
 
-/// Error for a blade count that leaves the multi-blade map rank-deficient.
+/// Largest number of virtual blades (the cost of f grows linearly with it).
+pub const MAX_VIRTUAL_BLADES: usize = 360;
+
+/// Error for a blade count that leaves the multi-blade map rank-deficient, or too many
+/// virtual blades.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct BladeModeError {
     pub blades: usize,
@@ -52,6 +56,13 @@ pub struct BladeModeError {
 
 impl std::fmt::Display for BladeModeError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.n_v > MAX_VIRTUAL_BLADES {
+            return write!(
+                f,
+                "N_V = {} is invalid: at most {MAX_VIRTUAL_BLADES} virtual blades",
+                self.n_v
+            );
+        }
         write!(
             f,
             "N_V = {} is invalid for a {}-bladed rotor: use 0 (real blades) or N_V >= {} \
@@ -117,7 +128,7 @@ pub struct BladeSet {
 impl BladeSet {
     /// The fixed blade set of the virtual-blade mode.
     pub fn virtual_blades(n: usize, n_v: usize) -> Result<BladeSet, BladeModeError> {
-        if n_v < n || n < 2 {
+        if n_v < n || n < 2 || n_v > MAX_VIRTUAL_BLADES {
             return Err(BladeModeError { blades: n, n_v });
         }
         let azimuths: Vec<f64> = (0..n_v).map(|k| TAU * k as f64 / n_v as f64).collect();
@@ -194,6 +205,13 @@ pub fn coordinate_names(n: usize) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn too_many_virtual_blades_is_an_error_not_an_allocation() {
+        assert!(BladeSet::virtual_blades(4, MAX_VIRTUAL_BLADES).is_ok());
+        let e = BladeSet::virtual_blades(4, usize::MAX).unwrap_err();
+        assert!(e.to_string().contains("at most 360 virtual blades"), "{e}");
+    }
 
     fn identity_error(set: &BladeSet) -> f64 {
         let n = set.m.ncols();
