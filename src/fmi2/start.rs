@@ -8,6 +8,8 @@
 //! trim_converged = false, trim_residual = 0. gamma_trim, turn_rate_trim and beta_trim are not
 //! used then.
 
+use crate::analysis::condition::FlightCondition;
+use crate::analysis::trim::{trim, TrimOptions};
 use crate::fmi2::parameters::Parameters;
 use crate::physics::frames::Vec3;
 use crate::physics::model::{Controls, Model};
@@ -53,13 +55,56 @@ fn untrimmed(model: &Model, params: &Parameters) -> StartPoint {
     }
 }
 
-/// The trim (rotorcraft::analysis::trim). Not on this branch yet: until it is merged the start
-/// is the untrimmed one, with trim_converged = false and a warning saying so.
+/// The trim of [`crate::analysis::trim`] at the parameters' flight condition (virtual-blade
+/// trim for N_V > 0, periodic trim for N_V = 0); the report goes to logTrim.
 fn trim_start(model: &Model, params: &Parameters) -> Result<StartPoint, String> {
-    let mut start = untrimmed(model, params);
-    start.warning = Some(
-        "trim = true, but this build has no trim solver yet: starting untrimmed (trim_converged = false)"
-            .to_string(),
+    let condition = FlightCondition {
+        airspeed: params.v_trim,
+        altitude: params.h_trim,
+        gamma: params.gamma_trim,
+        turn_rate: params.turn_rate_trim,
+        sideslip: params.beta_trim,
+        pitch_rate: 0.0,
+    };
+    let r = trim(model, &condition, &TrimOptions::default()).map_err(|e| format!("trim: {e}"))?;
+    let mut report = vec![format!(
+        "trim ({:?}, N_V = {}) at V = {} m/s, h = {} m, gamma = {} rad, turn rate = {} rad/s, \
+         beta = {} rad: converged in {} iterations, {:.3} s, largest residual {:.3e}",
+        r.method,
+        model.mode.n_v(),
+        condition.airspeed,
+        condition.altitude,
+        condition.gamma,
+        condition.turn_rate,
+        condition.sideslip,
+        r.iterations,
+        r.wall_time_s,
+        r.residual
+    )];
+    report.extend(
+        r.equations
+            .iter()
+            .map(|(name, v)| format!("  {name} = {v:.3e}")),
     );
-    Ok(start)
+    let c = r.point.controls;
+    report.push(format!(
+        "  controls: theta0 = {:.4} deg, theta1s = {:.4} deg, theta1c = {:.4} deg, theta0tr = {:.4} deg",
+        c.theta0.to_degrees(),
+        c.theta1s.to_degrees(),
+        c.theta1c.to_degrees(),
+        c.theta0tr.to_degrees()
+    ));
+    if let Some(e) = r.periodicity_error {
+        report.push(format!(
+            "  periodicity error over one blade passage: {e:.3e}"
+        ));
+    }
+    Ok(StartPoint {
+        x: r.point.state,
+        controls: r.point.controls,
+        converged: true,
+        residual: r.residual,
+        report,
+        warning: None,
+    })
 }

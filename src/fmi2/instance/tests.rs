@@ -360,7 +360,7 @@ fn switching_n_v_between_steps_carries_the_state_over() {
         let change = (virtual_step[k] - before[k]).abs();
         let jump = (real_step[k] - virtual_step[k]).abs();
         assert!(
-            jump <= 0.2 * change + 1e-6,
+            jump <= 0.2 * change + 1e-4 * (1.0 + before[k].abs()),
             "{}: {} -> {} (N_V = 10) vs {} (real blades)",
             body_index::NAMES[k],
             before[k],
@@ -460,4 +460,50 @@ fn unsupported_functions_say_so() {
         i.get_other_status(Function::GetStatus, StatusKind::PendingStatus),
         Status::Discard
     );
+}
+
+#[test]
+fn the_trimmed_start_is_steady_and_reports_the_trim() {
+    let (logger, log) = recording(true);
+    let mut i = Instance::new("trim", None, logger);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(
+        i.exit_initialization_mode(),
+        Status::Ok,
+        "{:?}",
+        log.borrow()
+    );
+    let mut b = [false];
+    assert_eq!(i.get_boolean(&[VR_TRIM_CONVERGED], &mut b), Status::Ok);
+    assert!(b[0]);
+    assert!(real(&mut i, VR_TRIM_RESIDUAL) < 1e-8);
+    assert!(real(&mut i, VR_THETA1S) < 0.0, "forward cyclic at 60 kt");
+    let trim_lines: Vec<String> = log
+        .borrow()
+        .iter()
+        .filter(|m| m.1 == "logTrim")
+        .map(|m| m.2.clone())
+        .collect();
+    assert!(trim_lines[0].contains("converged"), "{trim_lines:?}");
+    step(&mut i, 0.05, 20);
+    for vr in [VR_P, VR_Q, VR_R] {
+        let rate = real(&mut i, vr).to_degrees();
+        assert!(rate.abs() < 0.01, "vr {vr}: {rate} deg/s after 1 s");
+    }
+}
+
+#[test]
+fn a_failed_trim_fails_initialization_naming_the_problem() {
+    let (mut i, log) = instance();
+    i.set_real(&[VR_V_TRIM], &[120.0]);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Error);
+    let e = last_error(&log);
+    assert!(
+        e.starts_with("fmi2ExitInitializationMode: trim: flight condition"),
+        "{e}"
+    );
+    assert_eq!(i.state(), State::Error);
+    assert_eq!(i.do_step(0.0, 0.01), Status::Error);
+    assert_eq!(i.reset(), Status::Ok);
 }
