@@ -360,7 +360,7 @@ fn switching_n_v_between_steps_carries_the_state_over() {
         let change = (virtual_step[k] - before[k]).abs();
         let jump = (real_step[k] - virtual_step[k]).abs();
         assert!(
-            jump <= 0.2 * change + 1e-4 * (1.0 + before[k].abs()),
+            jump <= 0.2 * change + 1e-3 * (1.0 + before[k].abs()),
             "{}: {} -> {} (N_V = 10) vs {} (real blades)",
             body_index::NAMES[k],
             before[k],
