@@ -3,22 +3,37 @@
 //! Commands:
 //! - `test`: the doctests (`cargo test --doc`; nextest does not run them), then every other test
 //!   of the workspace (`cargo nextest run` if installed, else `cargo test --tests`).
+//!   Before the main suite it packs the FMU (`fmu`), makes the Python environment
+//!   `target/venv` from the pinned `tests/fmu/requirements.txt` (reused while it is unchanged)
+//!   and runs the pytest suite `tests/fmu` against the packaged FMU.
+//! - `fmu`: build the release cdylib and write `target/fmu/Rotorcraft.fmu`.
 //! - `bench`: the criterion benchmark `benches/model.rs`; further arguments go to criterion.
+//! - `bench-fmu`: a 60 s co-simulation at a 0.01 s communication step through fmpy against the
+//!   same run through the Rust API, N_V = 0, 5, 10, 15: real-time factors and FMI overhead.
 //!
-//! Only std: this crate must build in seconds. Each step prints its command before running it;
-//! a failing step stops the run with a one-line message and a non-zero exit code.
+//! Dependencies: `zip` and `quick-xml` for the FMU, nothing else. Each step prints its command
+//! before running it; a failing step stops the run with a one-line message and a non-zero exit
+//! code.
 
 use std::env;
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
+mod bench_fmu;
+mod fmu;
+mod python;
+
 const USAGE: &str = "\
 usage: cargo xtask <command>
 
 commands:
-  test              run every test of the workspace (doctests, then nextest or cargo test)
+  test              run every test: doctests, the FMU and its pytest suite, then nextest
+                    (or cargo test)
+  fmu               build the release library and write target/fmu/Rotorcraft.fmu
   bench [ARGS...]   run the criterion benchmark benches/model.rs (ARGS go to criterion)
+  bench-fmu         time a 60 s co-simulation through fmpy against the Rust API (N_V = 0, 5,
+                    10, 15): real-time factors and FMI overhead per step
   help              print this text";
 
 /// One step of a task: a name for messages and the function that runs it.
@@ -27,7 +42,12 @@ type Step = (&'static str, fn(&Ctx) -> Result<(), String>);
 /// The steps of `cargo xtask test`, in order. Later issues append steps here (e.g. the fmpy
 /// suite against the packaged FMU). The doctests run first so that the run closes on the summary
 /// of the main suite (CI reads the last runner summary; the doctests may legitimately count 0).
-const TEST_STEPS: &[Step] = &[("doctests", test_doc), ("workspace tests", test_workspace)];
+const TEST_STEPS: &[Step] = &[
+    ("doctests", test_doc),
+    ("FMU package", build_fmu),
+    ("FMU pytest suite", test_fmu),
+    ("workspace tests", test_workspace),
+];
 
 /// What the steps share: the cargo binary and the workspace root.
 struct Ctx {
@@ -52,6 +72,8 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
         Some("bench") => bench(&ctx),
+        Some("fmu") => build_fmu(&ctx),
+        Some("bench-fmu") => bench_fmu::run(&ctx),
         Some("help" | "-h" | "--help") => {
             println!("{USAGE}");
             Ok(())
@@ -89,6 +111,16 @@ fn run_steps(ctx: &Ctx, steps: &[Step]) -> Result<(), String> {
 
 /// Prints `$ program args...`, runs it in the workspace root, and fails on a non-zero exit.
 fn run(ctx: &Ctx, program: &OsString, args: &[&str]) -> Result<(), String> {
+    run_env(ctx, program, args, &[])
+}
+
+/// [`run`] with extra environment variables.
+fn run_env(
+    ctx: &Ctx,
+    program: &OsString,
+    args: &[&str],
+    envs: &[(&str, &OsString)],
+) -> Result<(), String> {
     let name = Path::new(program).file_name().unwrap_or(program);
     let shown = std::iter::once(name.to_string_lossy())
         .chain(args.iter().map(|a| (*a).into()))
@@ -97,6 +129,7 @@ fn run(ctx: &Ctx, program: &OsString, args: &[&str]) -> Result<(), String> {
     eprintln!("$ {shown}");
     let status = Command::new(program)
         .args(args)
+        .envs(envs.iter().map(|(k, v)| (*k, *v)))
         .current_dir(&ctx.root)
         .status()
         .map_err(|e| format!("`{shown}` could not be started: {e}"))?;
@@ -138,6 +171,29 @@ fn test_workspace(ctx: &Ctx) -> Result<(), String> {
             &["test", "--workspace", "--tests", "--no-fail-fast"],
         )
     }
+}
+
+fn build_fmu(ctx: &Ctx) -> Result<(), String> {
+    fmu::package(ctx).map(|_| ())
+}
+
+/// The pytest suite `tests/fmu` against `target/fmu/Rotorcraft.fmu` (packed by the step
+/// before), in the venv.
+fn test_fmu(ctx: &Ctx) -> Result<(), String> {
+    let python = python::ensure_venv(ctx)?.into_os_string();
+    let fmu = ctx.root.join("target").join("fmu").join("Rotorcraft.fmu");
+    if !fmu.is_file() {
+        return Err(format!(
+            "{} is missing: run `cargo xtask fmu`",
+            fmu.display()
+        ));
+    }
+    run_env(
+        ctx,
+        &python,
+        &["-m", "pytest", "tests/fmu", "-q", "-p", "no:cacheprovider"],
+        &[("ROTORCRAFT_FMU", &fmu.into_os_string())],
+    )
 }
 
 fn test_doc(ctx: &Ctx) -> Result<(), String> {

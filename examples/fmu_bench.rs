@@ -1,0 +1,60 @@
+//! The FMU benchmark's reference: the co-simulation of `cargo xtask bench-fmu` through the Rust
+//! API in one process, no FMI in between.
+//!
+//! `cargo run --release --example fmu_bench -- AIRCRAFT DURATION COMM_STEP INTERNAL_STEP N_V...`
+//!
+//! Per N_V: the trim at 60 kt, 1000 ft (timed), then DURATION s of communication steps of
+//! COMM_STEP, each ceil(COMM_STEP / INTERNAL_STEP) equal RK4 sub-steps followed by all the
+//! outputs, as the FMU does per fmi2DoStep and fmi2GetReal (timed). Prints one line per N_V:
+//! `rust N_V TRIM_S LOOP_S STEPS`.
+
+use rotorcraft::analysis::condition::{FlightCondition, KNOT};
+use rotorcraft::analysis::trim::{trim, TrimOptions};
+use rotorcraft::physics::integrator::rk4_step;
+use rotorcraft::Model;
+use std::hint::black_box;
+use std::process::ExitCode;
+use std::time::Instant;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("fmu_bench: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
+    if args.len() < 5 {
+        return Err("usage: fmu_bench AIRCRAFT DURATION COMM_STEP INTERNAL_STEP N_V...".into());
+    }
+    let aircraft = &args[0];
+    let duration: f64 = args[1].parse()?;
+    let h: f64 = args[2].parse()?;
+    let dt: f64 = args[3].parse()?;
+    let steps = (duration / h).round() as usize;
+    let sub = ((h / dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+    for n_v in &args[4..] {
+        let n_v: usize = n_v.parse()?;
+        let model = Model::load(aircraft, n_v)?;
+        let clock = Instant::now();
+        let condition = FlightCondition::level(60.0 * KNOT, 1000.0 * 0.3048);
+        let report = trim(&model, &condition, &TrimOptions::default())?;
+        let trim_s = clock.elapsed().as_secs_f64();
+        let u = report.point.controls;
+        let mut x = report.point.state;
+        let clock = Instant::now();
+        for _ in 0..steps {
+            for _ in 0..sub {
+                x = rk4_step(&model, &x, &u, h / sub as f64);
+            }
+            black_box(model.outputs(&x, &u).to_vec());
+        }
+        let loop_s = clock.elapsed().as_secs_f64();
+        println!("rust {n_v} {trim_s:.6} {loop_s:.6} {steps}");
+    }
+    Ok(())
+}

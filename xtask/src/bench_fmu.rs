@@ -1,0 +1,132 @@
+//! `cargo xtask bench-fmu`: the same 60 s co-simulation (AW09, trimmed at 60 kt, 1000 ft,
+//! 0.01 s communication step, RK4 at 1 ms) through fmpy and the packaged FMU
+//! (`xtask/bench_fmu.py`) and through the Rust API in one process (`examples/fmu_bench.rs`),
+//! for N_V = 0, 5, 10, 15, in one run; prints the real-time factors and the FMI overhead per
+//! communication step (fmpy loop time minus Rust loop time, over the steps).
+
+use std::collections::BTreeMap;
+use std::ffi::OsString;
+use std::process::Command;
+
+use crate::{fmu, python, Ctx};
+
+const AIRCRAFT: &str = "aw09";
+const DURATION: &str = "60";
+const COMM_STEP: &str = "0.01";
+const INTERNAL_STEP: &str = "0.001";
+const N_V: [&str; 4] = ["0", "5", "10", "15"];
+
+/// One timed run: (init or trim seconds, loop seconds, steps).
+type Timing = (f64, f64, f64);
+
+/// Lines `TAG N_V INIT_S LOOP_S STEPS` of `stdout` with the given tag, by N_V.
+fn parse(stdout: &str, tag: &str) -> Result<BTreeMap<u32, Timing>, String> {
+    let mut out = BTreeMap::new();
+    for line in stdout.lines().filter(|l| l.starts_with(tag)) {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        let num = |i: usize| -> Result<f64, String> {
+            f.get(i)
+                .and_then(|s| s.parse().ok())
+                .ok_or_else(|| format!("bad benchmark line `{line}`"))
+        };
+        out.insert(num(1)? as u32, (num(2)?, num(3)?, num(4)?));
+    }
+    if out.is_empty() {
+        return Err(format!("no `{tag}` lines in the benchmark output"));
+    }
+    Ok(out)
+}
+
+fn capture(ctx: &Ctx, program: &OsString, args: &[&str]) -> Result<String, String> {
+    eprintln!("$ {} {}", program.to_string_lossy(), args.join(" "));
+    let out = Command::new(program)
+        .args(args)
+        .current_dir(&ctx.root)
+        .output()
+        .map_err(|e| format!("cannot start {}: {e}", program.to_string_lossy()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{} failed: {}",
+            program.to_string_lossy(),
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// The table of the two runs.
+fn table(rust: &BTreeMap<u32, Timing>, fmpy: &BTreeMap<u32, Timing>, simulated: f64) -> String {
+    let mut s = String::from(
+        "| N_V | trim, Rust (s) | init incl. trim, FMU (s) | 60 s loop, Rust (s) | 60 s loop, fmpy (s) \
+         | real-time factor, Rust | real-time factor, fmpy | FMI overhead per step (us) |\n\
+         |---|---|---|---|---|---|---|---|\n",
+    );
+    for (n_v, r) in rust {
+        let Some(f) = fmpy.get(n_v) else { continue };
+        s.push_str(&format!(
+            "| {n_v} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.1} | {:.1} |\n",
+            r.0,
+            f.0,
+            r.1,
+            f.1,
+            simulated / r.1,
+            simulated / f.1,
+            (f.1 - r.1) / f.2 * 1e6
+        ));
+    }
+    s
+}
+
+pub fn run(ctx: &Ctx) -> Result<(), String> {
+    let fmu_path = fmu::package(ctx)?;
+    let python = python::ensure_venv(ctx)?.into_os_string();
+    crate::run(
+        ctx,
+        &ctx.cargo,
+        &["build", "--release", "--example", "fmu_bench"],
+    )?;
+    let example: OsString = ctx
+        .root
+        .join("target/release/examples/fmu_bench")
+        .into_os_string();
+    let mut rust_args = vec![AIRCRAFT, DURATION, COMM_STEP, INTERNAL_STEP];
+    rust_args.extend(N_V);
+    let rust = parse(&capture(ctx, &example, &rust_args)?, "rust")?;
+    let fmu_str = fmu_path.to_string_lossy().into_owned();
+    let mut py_args = vec![
+        "xtask/bench_fmu.py",
+        &fmu_str,
+        AIRCRAFT,
+        DURATION,
+        COMM_STEP,
+        INTERNAL_STEP,
+    ];
+    py_args.extend(N_V);
+    let fmpy = parse(&capture(ctx, &python, &py_args)?, "fmpy")?;
+    println!(
+        "{AIRCRAFT}, trimmed at 60 kt / 1000 ft, {DURATION} s at a {COMM_STEP} s communication step, RK4 at {INTERNAL_STEP} s:\n"
+    );
+    print!(
+        "{}",
+        table(&rust, &fmpy, DURATION.parse().expect("a number"))
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lines_are_parsed_and_tabulated() {
+        let rust = parse("rust 10 0.1 2.0 6000\nnoise\n", "rust").unwrap();
+        let fmpy = parse("fmpy 10 0.2 3.2 6000\n", "fmpy").unwrap();
+        let t = table(&rust, &fmpy, 60.0);
+        assert!(
+            t.contains("| 10 | 0.100 | 0.200 | 2.000 | 3.200 | 30.0 | 18.8 | 200.0 |"),
+            "{t}"
+        );
+        assert!(parse("", "rust").is_err());
+        assert!(parse("rust x", "rust").is_err());
+    }
+}
