@@ -147,10 +147,11 @@ pub(crate) mod tests {
     use std::cell::RefCell;
     use std::rc::Rc;
 
+    /// The messages a recording logger keeps: (status, category, message).
+    pub(crate) type Recorded = Rc<RefCell<Vec<(Status, String, String)>>>;
+
     /// A logger that records (status, category, message).
-    pub(crate) fn recording(
-        logging_on: bool,
-    ) -> (Logger, Rc<RefCell<Vec<(Status, String, String)>>>) {
+    pub(crate) fn recording(logging_on: bool) -> (Logger, Recorded) {
         let log = Rc::new(RefCell::new(Vec::new()));
         let sink_log = log.clone();
         let sink: Sink = Box::new(move |s, c, m| {

@@ -1,14 +1,11 @@
 //! The co-simulation slave in plain Rust: calling sequence, variables, steps, FMU states.
 
 use super::*;
-use crate::fmi2::logger::tests::recording;
+use crate::fmi2::logger::tests::{recording, Recorded};
 use crate::fmi2::serialize::{from_bytes, to_bytes};
 use crate::fmi2::variables::*;
 use crate::physics::model::body_index;
-use std::cell::RefCell;
-use std::rc::Rc;
-
-type Log = Rc<RefCell<Vec<(Status, String, String)>>>;
+type Log = Recorded;
 
 fn instance() -> (Instance, Log) {
     let (logger, log) = recording(false);
