@@ -104,7 +104,7 @@
     <Category name="logStatusWarning" description="Log messages with status fmi2Warning"/>
     <Category name="logAll" description="All categories: enabling it enables every category"/>
     <Category name="logTrim" description="The initialization trim: flight condition, iterations, residual, the equations and their residuals"/>
-    <Category name="logCalls" description="The name of every fmi2 function called, with its main arguments"/>
+    <Category name="logCalls" description="The name of every fmi2 function called; fmi2DoStep with its communication point and step size"/>
   </LogCategories>
 
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
@@ -357,7 +357,7 @@
     </ScalarVariable>
     <!-- 50 -->
     <ScalarVariable name="trim_residual" valueReference="302" causality="output" variability="discrete"
-      description="Final residual norm of the initialization trim (of the frozen state derivatives and outputs, in SI units); 0 if trim = false. Set once, at the end of initialization">
+      description="Largest |residual| of the frozen equations (state derivatives and outputs, SI units) at the end of the initialization trim; 0 if trim = false. Set once, at the end of initialization">
       <Real/>
     </ScalarVariable>
   </ModelVariables>

@@ -3,7 +3,9 @@
 //! Contents: [`GUID`], [`MODEL_IDENTIFIER`], [`MODEL_NAME`], [`FMI_VERSION`], one
 //! `pub const VR_<NAME>: u32` per variable (name upper-cased, non-identifier characters replaced by
 //! `_`, e.g. [`VR_N_V`], [`VR_D_THETA0`]), the [`VariableInfo`] type with its enums
-//! [`VariableType`], [`Causality`], [`Variability`], the [`VARIABLES`] table in XML order, and the
-//! look-ups [`by_name`] and [`by_value_reference`]. Edit the XML, never the generated file.
+//! [`VariableType`], [`Causality`], [`Variability`], the [`VARIABLES`] table in XML order, the
+//! look-ups [`by_name`] and [`by_value_reference`], the [`LOG_CATEGORIES`], and the map between
+//! value references and the Rust variants that serve them: [`variable`] and
+//! [`Variable::value_reference`] (an exhaustive match). Edit the XML, never the generated file.
 
 include!(concat!(env!("OUT_DIR"), "/model_variables.rs"));
