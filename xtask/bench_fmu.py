@@ -4,7 +4,10 @@ python bench_fmu.py FMU AIRCRAFT DURATION COMM_STEP INTERNAL_STEP N_V...
 
 Per N_V: instantiate, set the parameters, initialize (the trim at 60 kt, 1000 ft; timed), then
 DURATION s of fmi2DoStep at COMM_STEP, each followed by fmi2GetReal of every output (timed),
-as fmpy's simulate_fmu records them. Prints one line per N_V: `fmpy N_V INIT_S LOOP_S STEPS`.
+as fmpy's simulate_fmu records them. Then, for the cost of the interface alone, the same number
+of fmi2GetReal calls of every output with no step in between (the outputs are computed once,
+so this is ctypes, fmpy and the FFI layer). Prints one line per N_V:
+`fmpy N_V INIT_S LOOP_S STEPS GET_S`.
 """
 
 import sys
@@ -43,9 +46,13 @@ def main(argv):
             t = (k + 1) * h
             slave.getReal(outputs)
         loop_s = time.perf_counter() - clock
+        clock = time.perf_counter()
+        for _ in range(steps):
+            slave.getReal(outputs)
+        get_s = time.perf_counter() - clock
         slave.terminate()
         slave.freeInstance()
-        print(f"fmpy {n_v} {init_s:.6f} {loop_s:.6f} {steps}", flush=True)
+        print(f"fmpy {n_v} {init_s:.6f} {loop_s:.6f} {steps} {get_s:.6f}", flush=True)
 
 
 if __name__ == "__main__":
