@@ -313,7 +313,12 @@ impl Instance {
         if !fresh {
             self.initial = None;
             let model = self.build_model(&self.params.aircraft, self.params.n_v())?;
-            let start = start_point(&model, &self.params).map_err(Failure::error)?;
+            let start = start_point(&model, &self.params).map_err(|f| {
+                for line in &f.report {
+                    self.logger.log(Status::Error, Category::Trim, line);
+                }
+                Failure::error(f.message)
+            })?;
             for line in &start.report {
                 self.logger.log(Status::Ok, Category::Trim, line);
             }

@@ -9,7 +9,7 @@
 //! used then.
 
 use crate::analysis::condition::FlightCondition;
-use crate::analysis::trim::{trim, TrimOptions};
+use crate::analysis::trim::{trim, TrimError, TrimOptions};
 use crate::fmi2::parameters::Parameters;
 use crate::physics::frames::Vec3;
 use crate::physics::model::{Controls, Model};
@@ -31,9 +31,17 @@ pub struct StartPoint {
     pub warning: Option<String>,
 }
 
+/// Why there is no start point: the one-line error (naming the failing equations) and the trim
+/// report lines of the failure (log category logTrim).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StartFailure {
+    pub message: String,
+    pub report: Vec<String>,
+}
+
 /// The start point for `params` on `model` (built with the chosen N_V). A failed trim is an
 /// error naming the failing equations.
-pub fn start_point(model: &Model, params: &Parameters) -> Result<StartPoint, String> {
+pub fn start_point(model: &Model, params: &Parameters) -> Result<StartPoint, StartFailure> {
     if params.trim {
         trim_start(model, params)
     } else {
@@ -57,7 +65,7 @@ fn untrimmed(model: &Model, params: &Parameters) -> StartPoint {
 
 /// The trim of [`crate::analysis::trim`] at the parameters' flight condition (virtual-blade
 /// trim for N_V > 0, periodic trim for N_V = 0); the report goes to logTrim.
-fn trim_start(model: &Model, params: &Parameters) -> Result<StartPoint, String> {
+fn trim_start(model: &Model, params: &Parameters) -> Result<StartPoint, StartFailure> {
     let condition = FlightCondition {
         airspeed: params.v_trim,
         altitude: params.h_trim,
@@ -66,7 +74,16 @@ fn trim_start(model: &Model, params: &Parameters) -> Result<StartPoint, String> 
         sideslip: params.beta_trim,
         pitch_rate: 0.0,
     };
-    let r = trim(model, &condition, &TrimOptions::default()).map_err(|e| format!("trim: {e}"))?;
+    let r = trim(model, &condition, &TrimOptions::default()).map_err(|e| StartFailure {
+        message: format!("trim: {e}"),
+        report: match &e {
+            TrimError::NotConverged { failing, .. } => failing
+                .iter()
+                .map(|(name, v)| format!("  not converged: {name} = {v:.3e}"))
+                .collect(),
+            _ => Vec::new(),
+        },
+    })?;
     let mut report = vec![format!(
         "trim ({:?}, N_V = {}) at V = {} m/s, h = {} m, gamma = {} rad, turn rate = {} rad/s, \
          beta = {} rad: converged in {} iterations, {:.3} s, largest residual {:.3e}",

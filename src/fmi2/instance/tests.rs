@@ -504,3 +504,28 @@ fn a_failed_trim_fails_initialization_naming_the_problem() {
     assert_eq!(i.do_step(0.0, 0.01), Status::Error);
     assert_eq!(i.reset(), Status::Ok);
 }
+
+#[test]
+fn a_trim_that_does_not_converge_names_the_equations_in_error_and_trim_logs() {
+    let (logger, log) = recording(true); // logTrim is a debug category
+    let mut i = Instance::new("no-trim", None, logger);
+    // 60 m/s in a 29 deg/s turn: beyond what the rotor can hold level.
+    i.set_real(&[VR_V_TRIM, VR_TURN_RATE_TRIM], &[60.0, 0.5]);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Error);
+    let e = last_error(&log);
+    assert!(
+        e.contains("trim did not converge") && e.contains("d(v)/dt"),
+        "{e}"
+    );
+    let log = log.borrow();
+    let trim: Vec<&String> = log
+        .iter()
+        .filter(|m| m.1 == "logTrim")
+        .map(|m| &m.2)
+        .collect();
+    assert!(
+        !trim.is_empty() && trim.iter().all(|l| l.contains("not converged: d(")),
+        "{trim:?}"
+    );
+}
