@@ -529,23 +529,23 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     let f = Function::GetFMUstate;
     unsafe {
         with_instance(c, f, |comp| {
-            if fmu_state.is_null() {
-                return reject(comp, f, "FMUstate is NULL");
-            }
             store_snapshot(comp, f, fmu_state, |i| i.get_fmu_state())
         })
     }
 }
 
 /// Put the snapshot made by `make` into `*fmu_state`: overwrite the state it points to, or a
-/// new one if it is NULL.
+/// new one if it is NULL (`fmu_state` itself NULL is an error).
 unsafe fn store_snapshot(
     comp: &mut Component,
     f: Function,
     fmu_state: *mut Fmi2FMUstate,
     make: impl FnOnce(&mut Instance) -> (Status, Option<Snapshot>),
 ) -> Status {
-    // SAFETY: checked non-null by the callers.
+    if fmu_state.is_null() {
+        return reject(comp, f, "FMUstate is NULL");
+    }
+    // SAFETY: non-null, points to an fmi2FMUstate (FMI contract).
     let existing = unsafe { *fmu_state };
     if !existing.is_null() {
         if let Err(e) = unsafe { state_box(existing) } {
@@ -656,9 +656,6 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     let f = Function::DeSerializeFMUstate;
     unsafe {
         with_instance(c, f, |comp| {
-            if fmu_state.is_null() {
-                return reject(comp, f, "FMUstate is NULL");
-            }
             let bytes = match slice(serialized_state as *const u8, size, "serializedState") {
                 Ok(b) => b,
                 Err(e) => return reject(comp, f, &e),
@@ -672,6 +669,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 // Unsupported optional functions
 // ---------------------------------------------------------------------------------------------
 
+/// fmi2Error with "not supported: `why`" (after the calling-sequence check).
+unsafe fn unsupported(c: Fmi2Component, f: Function, why: &str) -> Fmi2Status {
+    unsafe { with_instance(c, f, |comp| comp.instance.unsupported(f, why)) }
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Fmi2Component,
@@ -682,12 +684,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const f64,
     _dv_unknown: *mut f64,
 ) -> Fmi2Status {
-    let f = Function::GetDirectionalDerivative;
     unsafe {
-        with_instance(c, f, |comp| {
-            comp.instance
-                .unsupported(f, "providesDirectionalDerivative is false")
-        })
+        unsupported(
+            c,
+            Function::GetDirectionalDerivative,
+            "providesDirectionalDerivative is false",
+        )
     }
 }
 
@@ -699,12 +701,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const c_int,
     _value: *const f64,
 ) -> Fmi2Status {
-    let f = Function::SetRealInputDerivatives;
     unsafe {
-        with_instance(c, f, |comp| {
-            comp.instance
-                .unsupported(f, "canInterpolateInputs is false")
-        })
+        unsupported(
+            c,
+            Function::SetRealInputDerivatives,
+            "canInterpolateInputs is false",
+        )
     }
 }
 
@@ -716,23 +718,23 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const c_int,
     _value: *mut f64,
 ) -> Fmi2Status {
-    let f = Function::GetRealOutputDerivatives;
     unsafe {
-        with_instance(c, f, |comp| {
-            comp.instance
-                .unsupported(f, "maxOutputDerivativeOrder is 0")
-        })
+        unsupported(
+            c,
+            Function::GetRealOutputDerivatives,
+            "maxOutputDerivativeOrder is 0",
+        )
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
-    let f = Function::CancelStep;
     unsafe {
-        with_instance(c, f, |comp| {
-            comp.instance
-                .unsupported(f, "fmi2DoStep never returns fmi2Pending")
-        })
+        unsupported(
+            c,
+            Function::CancelStep,
+            "fmi2DoStep never returns fmi2Pending",
+        )
     }
 }
 

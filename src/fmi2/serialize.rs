@@ -2,13 +2,15 @@
 //!
 //! The bytes hold no pointer: magic `RCFMUSTA`, format version (u32), total length (u64), the
 //! model GUID, then the fields of [`Snapshot`], little endian, strings and vectors
-//! length-prefixed (u32). [`from_bytes`] checks length, magic, version, GUID and that every
-//! number is finite; the consistency of the aircraft with the state length is checked when the
+//! length-prefixed (u32); the parameters in [`Parameter::ALL`] order, each by its type.
+//! [`from_bytes`] checks length, magic, version, GUID, that every number is finite and every
+//! parameter valid (the checks of fmi2SetXXX); the consistency of the aircraft with the state length is checked when the
 //! state is set (that needs the model).
 
-use super::parameters::Parameters;
+use super::names::Parameter;
+use super::parameters::{Parameters, Value};
 use super::state_machine::State;
-use super::variables::GUID;
+use super::variables::{VariableType, GUID};
 
 const MAGIC: &[u8; 8] = b"RCFMUSTA";
 /// Format version; bump it when the layout changes.
@@ -72,19 +74,13 @@ pub fn to_bytes(s: &Snapshot) -> Vec<u8> {
     w.0.extend_from_slice(&0u64.to_le_bytes()); // total length, patched below
     w.bytes(GUID.as_bytes());
     w.u8(s.state.code());
-    let p = &s.params;
-    w.bytes(p.aircraft.as_bytes());
-    w.i32(p.n_v);
-    w.u8(u8::from(p.trim));
-    for v in [
-        p.v_trim,
-        p.h_trim,
-        p.gamma_trim,
-        p.turn_rate_trim,
-        p.beta_trim,
-        p.step_size_internal,
-    ] {
-        w.f64(v);
+    for &p in Parameter::ALL {
+        match s.params.get(p) {
+            Value::Real(v) => w.f64(v),
+            Value::Integer(v) => w.i32(v),
+            Value::Boolean(v) => w.u8(u8::from(v)),
+            Value::String(v) => w.bytes(v.as_bytes()),
+        }
     }
     s.inputs.iter().for_each(|v| w.f64(*v));
     w.f64(s.time);
@@ -184,31 +180,18 @@ pub fn from_bytes(bytes: &[u8]) -> Result<Snapshot, String> {
     let state = State::from_code(code)
         .filter(|s| !matches!(s, State::StartAndEnd | State::Fatal | State::StepInProgress))
         .ok_or_else(|| format!("instance state code {code} cannot be restored"))?;
-    let aircraft = r.string("aircraft")?;
-    let n_v = r.i32("N_V")?;
-    let trim = r.bool("trim")?;
-    let mut reals = [0.0; 6];
-    for (v, name) in reals.iter_mut().zip([
-        "V_trim",
-        "h_trim",
-        "gamma_trim",
-        "turn_rate_trim",
-        "beta_trim",
-        "step_size_internal",
-    ]) {
-        *v = r.f64(name)?;
+    // Each parameter by its type, set through the same checks as fmi2SetXXX.
+    let mut params = Parameters::default();
+    for &p in Parameter::ALL {
+        let name = p.name();
+        let value = match p.kind() {
+            VariableType::Real => Value::Real(r.f64(name)?),
+            VariableType::Integer => Value::Integer(r.i32(name)?),
+            VariableType::Boolean => Value::Boolean(r.bool(name)?),
+            VariableType::String => Value::String(r.string(name)?),
+        };
+        params.set(p, value)?;
     }
-    let params = Parameters {
-        aircraft,
-        n_v,
-        trim,
-        v_trim: reals[0],
-        h_trim: reals[1],
-        gamma_trim: reals[2],
-        turn_rate_trim: reals[3],
-        beta_trim: reals[4],
-        step_size_internal: reals[5],
-    };
     let mut inputs = [0.0; 4];
     for v in &mut inputs {
         *v = r.f64("an input")?;
@@ -315,5 +298,13 @@ mod tests {
         let mut b = good.clone();
         b.push(0);
         assert!(err(&b).contains("bytes"));
+        // A parameter out of range is caught by the checks of fmi2SetXXX.
+        let mut bad = sample();
+        bad.params.step_size_internal = 0.0;
+        assert!(
+            err(&to_bytes(&bad)).contains("step_size_internal"),
+            "{}",
+            err(&to_bytes(&bad))
+        );
     }
 }
