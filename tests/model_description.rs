@@ -198,3 +198,41 @@ fn guid_matches_the_xml_file() {
     let len = xml[start..].find('"').expect("closing quote of guid");
     assert_eq!(GUID, &xml[start..start + len]);
 }
+
+#[test]
+fn every_value_reference_is_served_by_the_variant_of_the_same_name() {
+    use rotorcraft::fmi2::variables::{variable, Variable};
+    use rotorcraft::physics::output_names::Output as Out;
+    for v in VARIABLES {
+        let served = variable(v.value_reference)
+            .unwrap_or_else(|| panic!("`{}` has no Rust variant", v.name));
+        let name = match served {
+            Variable::Parameter(p) => p.name(),
+            Variable::Input(i) => i.name(),
+            Variable::Output(o) => o.name(),
+            Variable::Trim(t) => t.name(),
+        };
+        assert_eq!(name, v.name);
+        assert_eq!(served.value_reference(), v.value_reference);
+        assert_eq!(served.info(), v);
+    }
+    assert_eq!(variable(0), None);
+    assert_eq!(variable(9999), None);
+    // Every continuous output of the model is an FMU variable.
+    for &o in Out::ALL {
+        assert_eq!(
+            by_name(o.name()).map(|v| v.value_reference),
+            Some(Variable::Output(o).value_reference())
+        );
+    }
+}
+
+#[test]
+fn log_categories_include_the_required_ones() {
+    use rotorcraft::fmi2::variables::LOG_CATEGORIES;
+    let names: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
+    for required in ["logStatusWarning", "logStatusError", "logAll", "logTrim"] {
+        assert!(names.contains(&required), "{required} missing: {names:?}");
+    }
+    assert!(LOG_CATEGORIES.iter().all(|c| !c.1.is_empty()));
+}
