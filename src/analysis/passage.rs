@@ -13,6 +13,7 @@
 
 use crate::physics::integrator::rk4_step;
 use crate::physics::model::{Controls, Model, ModelError};
+use crate::physics::rotor::mbc::BladeMode;
 use std::f64::consts::PI;
 
 /// Azimuth resolved by one RK4 step of the passage, deg (DESIGN.md 3.7).
@@ -51,8 +52,12 @@ pub fn passage_steps(model: &Model) -> usize {
 }
 
 /// Indices of the states that change sign when the blades are relabelled by one passage: the
-/// differential flap coordinate and its rate of every even-N main rotor.
+/// differential flap coordinate and its rate of every even-N main rotor, with real blades
+/// only (virtual blades do not move, so nothing is relabelled).
 pub fn sign_flipped_states(model: &Model) -> Vec<usize> {
+    if model.mode != BladeMode::Real {
+        return Vec::new();
+    }
     model
         .slots
         .iter()
