@@ -2,3 +2,6 @@
 //! blades) and linearization (DESIGN.md 4 and 5). Plain Rust; the FMU and the CLI call it.
 
 pub mod passage;
+pub mod linearize;
+pub mod metrics;
+pub mod modes;

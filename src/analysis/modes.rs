@@ -1,0 +1,332 @@
+//! Modes of a linear model: eigenvalues of A with natural frequency, damping, times to half or
+//! double amplitude, and a label read from the eigenvector.
+//!
+//! # Eigenvectors and labels
+//! A is not symmetric. The eigenvalues come from [`DMatrix::complex_eigenvalues`]; the
+//! eigenvector of each is found by inverse iteration in complex arithmetic,
+//! v <- (A - sigma I)^-1 v with sigma a hair off lambda, which converges in one or two steps.
+//!
+//! The components are made comparable by expressing each as an angle-equivalent:
+//! attitudes and flapping as they are (rad); rates (p, q, r, b_dot) divided by |lambda| (the
+//! angle swept in one time constant, floored at 0.05 rad/s); velocities (u, v, w) divided by the
+//! reference speed (the airspeed, at least 10 m/s: a velocity change as an incidence or sideslip
+//! change); inflow ratios times the tip speed, divided by the reference speed (the induced
+//! velocity on the same footing as the body velocities). The components are grouped into degrees
+//! of freedom: `u`, `w`, `v`, `pitch` (q, theta), `roll` (p, phi), `yaw` (r), and per rotor
+//! `beta0`, `beta1` (1s, 1c), `beta2`, ..., `betad` (flap, with their rates), `lambda0`, `lambda1`
+//! (1s, 1c). Each group's weight is its largest component, normalized so the largest group is 1.
+//!
+//! Labels (conjugate pairs share one): a rotor group dominant gives `coning flap`,
+//! `regressing flap` (cyclic flap, |Im| below Omega, i.e. near (lambda_beta - 1) Omega),
+//! `advancing flap` (near (lambda_beta + 1) Omega), `reactionless flap` (beta2.., betad),
+//! `uniform inflow`, `cyclic inflow`, prefixed with the rotor name when there are several rotors.
+//! A body group dominant: longitudinal (u, w, pitch) oscillatory below 1 rad/s with u or pitch
+//! dominant is the `phugoid`, otherwise the `short period`; real: `pitch subsidence`,
+//! `heave subsidence`, `surge subsidence`. Lateral (v, roll, yaw) oscillatory with a yaw share
+//! of at least 0.3 is the `Dutch roll`, otherwise the `roll/sway oscillation` (a hover mode);
+//! real and slow (|lambda| < 0.3 rad/s) with roll or yaw dominant is the `spiral`; faster:
+//! `roll subsidence`, `yaw subsidence`, `sway subsidence`.
+
+use crate::analysis::linearize::{LinearModel, StateKind};
+use nalgebra::{Complex, DMatrix, DVector};
+
+/// One mode (one eigenvalue; a complex pair gives two modes with the same label).
+#[derive(Debug, Clone)]
+pub struct Mode {
+    pub re: f64,
+    pub im: f64,
+    /// |lambda|, rad/s.
+    pub natural_frequency: f64,
+    /// -Re(lambda) / |lambda| (1 for a stable real root, -1 for an unstable one).
+    pub damping_ratio: f64,
+    /// 2 pi / |Im| for an oscillatory mode, s.
+    pub period: Option<f64>,
+    /// ln 2 / -Re for a stable mode, s.
+    pub time_to_half: Option<f64>,
+    /// ln 2 / Re for an unstable mode, s.
+    pub time_to_double: Option<f64>,
+    pub label: String,
+    /// Degree-of-freedom groups and their normalized weights (largest first, the first is 1).
+    pub participation: Vec<(String, f64)>,
+}
+
+impl Mode {
+    pub fn is_oscillatory(&self) -> bool {
+        is_oscillatory(Complex::new(self.re, self.im))
+    }
+}
+
+fn is_oscillatory(l: Complex<f64>) -> bool {
+    l.im.abs() > 1e-9 * l.norm().max(1e-9)
+}
+
+/// The eigenvector of `a` for the eigenvalue `lambda`, by inverse iteration (unit norm).
+pub fn eigenvector(a: &DMatrix<f64>, lambda: Complex<f64>) -> DVector<Complex<f64>> {
+    let n = a.nrows();
+    let scale = a.amax().max(1.0);
+    let mut v = DVector::from_fn(n, |i, _| Complex::new(1.0 + 0.1 * i as f64, 0.0));
+    for offset in [1e-10, 1e-8, 1e-6] {
+        let sigma = lambda + Complex::new(offset * scale, offset * scale);
+        let mut m: DMatrix<Complex<f64>> = a.map(|x| Complex::new(x, 0.0));
+        for i in 0..n {
+            m[(i, i)] -= sigma;
+        }
+        let lu = m.lu();
+        let mut ok = true;
+        for _ in 0..3 {
+            match lu.solve(&v) {
+                Some(w) if w.iter().all(|c| c.re.is_finite() && c.im.is_finite()) => {
+                    let norm = w.norm();
+                    if norm == 0.0 {
+                        ok = false;
+                        break;
+                    }
+                    v = w.unscale(norm);
+                }
+                _ => {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        if ok {
+            return v;
+        }
+    }
+    v
+}
+
+/// The weight of each degree-of-freedom group in the eigenvector `v` of `lambda`.
+fn participation(lin: &LinearModel, v: &DVector<Complex<f64>>, lambda: f64) -> Vec<(String, f64)> {
+    let rate_scale = lambda.max(0.05);
+    let mut groups: Vec<(String, f64)> = Vec::new();
+    let several = lin.rotors.len() > 1;
+    for (i, (name, kind)) in lin.states.iter().zip(&lin.kinds).enumerate() {
+        let mag = v[i].norm();
+        let (rotor, coord) = match name.split_once('.') {
+            Some((r, c)) => (Some(r), c),
+            None => (None, name.as_str()),
+        };
+        let tip = rotor
+            .and_then(|r| lin.rotors.iter().find(|info| info.name == r))
+            .map(|info| info.tip_speed)
+            .unwrap_or(lin.reference_speed);
+        let value = match kind {
+            StateKind::Velocity => mag / lin.reference_speed,
+            StateKind::Rate | StateKind::FlapRate => mag / rate_scale,
+            StateKind::Attitude | StateKind::Flap | StateKind::Control => mag,
+            StateKind::Inflow => mag * tip / lin.reference_speed,
+        };
+        let coord = coord.trim_end_matches("_dot");
+        let group = match coord {
+            "u" | "w" | "v" => coord.to_string(),
+            "q" | "theta" => "pitch".to_string(),
+            "p" | "phi" => "roll".to_string(),
+            "r" => "yaw".to_string(),
+            c => {
+                // beta1s -> beta1, lambda1c -> lambda1, beta0, betad, lambda0 unchanged.
+                let base = c.strip_suffix(['s', 'c']).filter(|b| {
+                    b.chars().last().is_some_and(|ch| ch.is_ascii_digit()) && !b.ends_with('0')
+                });
+                let base = base.unwrap_or(c);
+                match rotor {
+                    Some(r) if several => format!("{r}.{base}"),
+                    _ => base.to_string(),
+                }
+            }
+        };
+        match groups.iter_mut().find(|(g, _)| *g == group) {
+            Some((_, w)) => *w = w.max(value),
+            None => groups.push((group, value)),
+        }
+    }
+    let max = groups.iter().map(|g| g.1).fold(0.0, f64::max);
+    if max > 0.0 {
+        for g in &mut groups {
+            g.1 /= max;
+        }
+    }
+    groups.sort_by(|a, b| b.1.total_cmp(&a.1));
+    groups
+}
+
+fn weight(groups: &[(String, f64)], name: &str) -> f64 {
+    groups
+        .iter()
+        .find(|(g, _)| g == name)
+        .map(|g| g.1)
+        .unwrap_or(0.0)
+}
+
+const BODY_GROUPS: [&str; 6] = ["u", "w", "pitch", "v", "roll", "yaw"];
+
+/// The label of a mode from its eigenvalue and participation (rules in the module docs).
+fn label(lin: &LinearModel, lambda: Complex<f64>, groups: &[(String, f64)]) -> String {
+    let Some((top, _)) = groups.first() else {
+        return "unknown".to_string();
+    };
+    let osc = is_oscillatory(lambda);
+    let wn = lambda.norm();
+    if !BODY_GROUPS.contains(&top.as_str()) {
+        let (rotor, coord) = match top.split_once('.') {
+            Some((r, c)) => (Some(r), c),
+            None => (None, top.as_str()),
+        };
+        let omega = rotor
+            .and_then(|r| lin.rotors.iter().find(|info| info.name == r))
+            .or(lin.rotors.first())
+            .map(|info| info.omega)
+            .unwrap_or(f64::INFINITY);
+        let kind = match coord {
+            "beta0" => "coning flap",
+            "beta1" if osc && lambda.im.abs() >= omega => "advancing flap",
+            "beta1" if osc => "regressing flap",
+            "beta1" => "cyclic flap",
+            "lambda0" => "uniform inflow",
+            "lambda1" => "cyclic inflow",
+            _ => "reactionless flap",
+        };
+        return match rotor {
+            Some(r) => format!("{r}: {kind}"),
+            None => kind.to_string(),
+        };
+    }
+    let w = |g: &str| weight(groups, g);
+    let lon = w("u").max(w("w")).max(w("pitch"));
+    let lat = w("v").max(w("roll")).max(w("yaw"));
+    let s = if lon >= lat {
+        if osc {
+            if wn < 1.0 && w("u").max(w("pitch")) >= w("w") {
+                "phugoid"
+            } else {
+                "short period"
+            }
+        } else if w("pitch") >= w("u").max(w("w")) {
+            "pitch subsidence"
+        } else if w("w") >= w("u") {
+            "heave subsidence"
+        } else {
+            "surge subsidence"
+        }
+    } else if osc {
+        if w("yaw") >= 0.3 {
+            "Dutch roll"
+        } else {
+            "roll/sway oscillation"
+        }
+    } else if wn < 0.3 && w("roll").max(w("yaw")) >= w("v") {
+        "spiral"
+    } else if w("roll") >= w("yaw").max(w("v")) {
+        "roll subsidence"
+    } else if w("yaw") >= w("v") {
+        "yaw subsidence"
+    } else {
+        "sway subsidence"
+    };
+    s.to_string()
+}
+
+/// The modes of `lin`, ordered by natural frequency (then by imaginary part, positive first).
+pub fn modes(lin: &LinearModel) -> Vec<Mode> {
+    let mut eig: Vec<Complex<f64>> = lin.a.complex_eigenvalues().iter().copied().collect();
+    eig.sort_by(|a, b| {
+        a.norm()
+            .total_cmp(&b.norm())
+            .then(b.im.total_cmp(&a.im))
+    });
+    eig.into_iter()
+        .map(|l| {
+            // Conjugates share the eigenvector magnitudes; label from Im >= 0.
+            let v = eigenvector(&lin.a, Complex::new(l.re, l.im.abs()));
+            let groups = participation(lin, &v, l.norm());
+            let wn = l.norm();
+            let osc = is_oscillatory(l);
+            Mode {
+                re: l.re,
+                im: l.im,
+                natural_frequency: wn,
+                damping_ratio: if wn > 0.0 { -l.re / wn } else { 0.0 },
+                period: osc.then(|| 2.0 * std::f64::consts::PI / l.im.abs()),
+                time_to_half: (l.re < 0.0).then(|| std::f64::consts::LN_2 / -l.re),
+                time_to_double: (l.re > 0.0).then(|| std::f64::consts::LN_2 / l.re),
+                label: label(lin, Complex::new(l.re, l.im.abs()), &groups),
+                participation: groups,
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_iteration_finds_the_complex_eigenvector() {
+        // A damped rotation block and a real root: the eigenvector satisfies A v = lambda v.
+        let a = DMatrix::from_row_slice(3, 3, &[-0.5, 2.0, 0.0, -2.0, -0.5, 0.0, 0.3, 0.1, -4.0]);
+        for l in a.complex_eigenvalues().iter() {
+            let v = eigenvector(&a, *l);
+            let ac: DMatrix<Complex<f64>> = a.map(|x| Complex::new(x, 0.0));
+            let r = &ac * &v - v.scale(1.0).map(|c| c * l);
+            assert!(r.norm() < 1e-9, "{l}: residual {}", r.norm());
+        }
+    }
+
+    #[test]
+    fn frequency_damping_and_times_follow_the_eigenvalue() {
+        use crate::analysis::linearize::LinearModel;
+        use crate::Controls;
+        // Roll subsidence -10 and a pitch oscillation -0.5 +- 2i, in body states.
+        let states = ["p", "phi", "q", "theta"];
+        let a = DMatrix::from_row_slice(
+            4,
+            4,
+            &[
+                -10.0, 0.0, 0.0, 0.0, //
+                1.0, 0.0, 0.0, 0.0, //
+                0.0, 0.0, -1.0, -4.25, //
+                0.0, 0.0, 1.0, 0.0,
+            ],
+        );
+        let lin = LinearModel {
+            states: states.iter().map(|s| s.to_string()).collect(),
+            inputs: Controls::NAMES.iter().map(|s| s.to_string()).collect(),
+            outputs: Vec::new(),
+            a,
+            b: DMatrix::zeros(4, 4),
+            c: DMatrix::zeros(0, 4),
+            d: DMatrix::zeros(0, 4),
+            x_op: vec![0.0; 4],
+            u_op: Controls::default(),
+            y_op: Vec::new(),
+            x_dot_op: vec![0.0; 4],
+            kinds: vec![
+                StateKind::Rate,
+                StateKind::Attitude,
+                StateKind::Rate,
+                StateKind::Attitude,
+            ],
+            reference_speed: 10.0,
+            rotors: Vec::new(),
+        };
+        let modes = lin.modes();
+        assert_eq!(modes.len(), 4);
+        let osc: Vec<&Mode> = modes.iter().filter(|m| m.is_oscillatory()).collect();
+        assert_eq!(osc.len(), 2);
+        for m in &osc {
+            assert!((m.re + 0.5).abs() < 1e-9 && (m.im.abs() - 2.0).abs() < 1e-9);
+            assert!((m.natural_frequency - 4.25f64.sqrt()).abs() < 1e-9);
+            assert!((m.damping_ratio - 0.5 / 4.25f64.sqrt()).abs() < 1e-9);
+            assert!((m.time_to_half.unwrap() - 2.0f64.ln() / 0.5).abs() < 1e-9);
+            assert!((m.period.unwrap() - std::f64::consts::PI).abs() < 1e-9);
+            assert_eq!(m.label, "short period");
+        }
+        let roll = modes.iter().find(|m| (m.re + 10.0).abs() < 1e-9).unwrap();
+        assert_eq!(roll.label, "roll subsidence");
+        assert_eq!(roll.damping_ratio, 1.0);
+        assert!(roll.period.is_none() && roll.time_to_double.is_none());
+        // The fourth root is the neutral roll attitude (0): neither halves nor doubles.
+        let neutral = modes.iter().find(|m| m.natural_frequency < 1e-12).unwrap();
+        assert!(neutral.time_to_half.is_none() && neutral.time_to_double.is_none());
+    }
+}
