@@ -293,6 +293,34 @@ impl LinearModel {
         self.outputs.iter().position(|s| s == name)
     }
 
+    /// The subsystem of the states at `indices` (in that order), the other states frozen at
+    /// the operating point: their rows and columns of A and columns of C are dropped. E.g. the
+    /// isolated rotor (body held), or the flapping alone (inflow held).
+    pub fn subsystem(&self, indices: &[usize]) -> Result<LinearModel, ModelError> {
+        if let Some(&i) = indices.iter().find(|&&i| i >= self.states.len()) {
+            return Err(ModelError::BadInput(format!(
+                "subsystem: state index {i} out of range (the model has {} states)",
+                self.states.len()
+            )));
+        }
+        Ok(LinearModel {
+            states: indices.iter().map(|&i| self.states[i].clone()).collect(),
+            inputs: self.inputs.clone(),
+            outputs: self.outputs.clone(),
+            a: self.a.select_rows(indices).select_columns(indices),
+            b: self.b.select_rows(indices),
+            c: self.c.select_columns(indices),
+            d: self.d.clone(),
+            x_op: indices.iter().map(|&i| self.x_op[i]).collect(),
+            u_op: self.u_op,
+            y_op: self.y_op.clone(),
+            x_dot_op: indices.iter().map(|&i| self.x_dot_op[i]).collect(),
+            kinds: indices.iter().map(|&i| self.kinds[i]).collect(),
+            reference_speed: self.reference_speed,
+            rotors: self.rotors.clone(),
+        })
+    }
+
     /// Quasi-static reduction to the rigid-body states [`RIGID_BODY_STATES`] (in that order):
     /// with x = [x_b; x_r] and the rotor and inflow states x_r condensed out (x_r_dot = 0),
     /// A_red = A_bb - A_br A_rr^-1 A_rb, B_red = B_b - A_br A_rr^-1 B_r,
@@ -584,6 +612,10 @@ mod tests {
         // a'' = -w^2 a + 2, a(0) = 1: a = 2/w^2 + (1 - 2/w^2) cos(w t).
         let exact = 2.0 / (w * w) + (1.0 - 2.0 / (w * w)) * (w * t).cos();
         let last = run.outputs.last().unwrap()[0];
-        assert!((last - 0.5 - exact).abs() < 1e-10, "{last} vs {}", exact + 0.5);
+        assert!(
+            (last - 0.5 - exact).abs() < 1e-10,
+            "{last} vs {}",
+            exact + 0.5
+        );
     }
 }

@@ -15,7 +15,11 @@ pub fn norm_err(reference: &[f64], other: &[f64]) -> f64 {
         return 0.0;
     }
     let n = reference.len() as f64;
-    let sum: f64 = reference.iter().zip(other).map(|(a, b)| (a - b).abs()).sum();
+    let sum: f64 = reference
+        .iter()
+        .zip(other)
+        .map(|(a, b)| (a - b).abs())
+        .sum();
     let max = reference.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     if max == 0.0 {
         return if sum == 0.0 { 0.0 } else { f64::INFINITY };

@@ -229,11 +229,7 @@ fn label(lin: &LinearModel, lambda: Complex<f64>, groups: &[(String, f64)]) -> S
 /// The modes of `lin`, ordered by natural frequency (then by imaginary part, positive first).
 pub fn modes(lin: &LinearModel) -> Vec<Mode> {
     let mut eig: Vec<Complex<f64>> = lin.a.complex_eigenvalues().iter().copied().collect();
-    eig.sort_by(|a, b| {
-        a.norm()
-            .total_cmp(&b.norm())
-            .then(b.im.total_cmp(&a.im))
-    });
+    eig.sort_by(|a, b| a.norm().total_cmp(&b.norm()).then(b.im.total_cmp(&a.im)));
     eig.into_iter()
         .map(|l| {
             // Conjugates share the eigenvector magnitudes; label from Im >= 0.

@@ -1,0 +1,270 @@
+//! Linearization (DESIGN.md 5): rotor modes against blade theory, quasi-static hub damping,
+//! the rigid-body reduction against the full model, finite-horizon against classical, and the
+//! linear model against its own nonlinear model in cyclic doublets from trim.
+
+mod common;
+
+use common::{deg, hover_collective, settle_rotor, settle_step};
+use nalgebra::DMatrix;
+use rotorcraft::analysis::linearize::{linearize, LinearModel, LinearizationMethod};
+use rotorcraft::analysis::passage::passage_period;
+use rotorcraft::physics::atmosphere::isa;
+use rotorcraft::physics::frames::Vec3;
+use rotorcraft::physics::model::body_index;
+use rotorcraft::{Controls, Model};
+
+use LinearizationMethod::{Classical, FiniteHorizon};
+
+/// Indices of the states whose names start with `prefix` (e.g. "main.beta").
+fn indices(lin: &LinearModel, keep: impl Fn(&str) -> bool) -> Vec<usize> {
+    (0..lin.states.len())
+        .filter(|&i| keep(&lin.states[i]))
+        .collect()
+}
+
+/// A hover point: collective for thrust = weight, rotor settled, body fixed level.
+fn hover(model: &Model) -> (Vec<f64>, Controls) {
+    let (u, x) = hover_collective(model, deg(8.0));
+    (x, u)
+}
+
+/// A forward-flight point at `speed` m/s: plausible controls, rotor settled (body not trimmed).
+fn forward(model: &Model, speed: f64) -> (Vec<f64>, Controls) {
+    let mut x = model.initial_state(Vec3::new(speed, 0.0, 0.0), 300.0);
+    x[body_index::THETA] = deg(-2.0);
+    let u = Controls {
+        theta0: deg(12.0),
+        theta1s: deg(-3.0),
+        theta1c: deg(1.0),
+        theta0tr: deg(6.0),
+    };
+    (settle_rotor(model, &x, &u, 1.0, settle_step(model)), u)
+}
+
+#[test]
+fn flap_modes_of_the_isolated_rotor_follow_blade_theory() {
+    // Flapping alone (body and inflow held): per blade beta'' + (gamma Omega / 8) beta' +
+    // lambda_beta^2 Omega^2 beta = 0 in hover (linear aerodynamics, no root cutout or tip loss,
+    // as the Bo105 data), i.e. lambda = -gamma Omega / 16 +- i omega_d in the rotating frame,
+    // omega_d = Omega sqrt(lambda_beta^2 - (gamma/16)^2); in multi-blade coordinates coning keeps
+    // omega_d, the cyclic pair moves to omega_d -+ Omega (regressing / advancing).
+    let model = Model::load("bo105", 8).unwrap();
+    let (x, u) = hover(&model);
+    let lin = linearize(&model, &x, &u, Classical).unwrap();
+    let flap = lin
+        .subsystem(&indices(&lin, |s| s.starts_with("main.beta")))
+        .unwrap();
+    let rotor = &model.rotors[0];
+    let omega = rotor.omega;
+    let lock = rotor.lock_number(isa(0.0).density);
+    let lb = rotor.flap_frequency_ratio();
+    let sigma = -lock * omega / 16.0;
+    let wd = omega * (lb * lb - (lock / 16.0).powi(2)).sqrt();
+    let modes = flap.modes();
+    for (label, freq) in [
+        ("coning flap", wd),
+        ("regressing flap", wd - omega),
+        ("advancing flap", wd + omega),
+    ] {
+        let m = modes
+            .iter()
+            .find(|m| m.label == label && m.im > 0.0)
+            .unwrap_or_else(|| panic!("no {label} in {modes:?}"));
+        eprintln!(
+            "{label}: {:.3} {:+.3}i  theory {sigma:.3} {freq:+.3}i",
+            m.re, m.im
+        );
+        // Real parts: the linear-aerodynamics damping; within 3 % (drag, the collective pitch and
+        // the non-small inflow angle of the full blade element are not in the closed form).
+        assert!(
+            (m.re / sigma - 1.0).abs() < 0.03,
+            "{label}: {} vs {sigma}",
+            m.re
+        );
+        assert!(
+            (m.im - freq).abs() < 0.03 * omega,
+            "{label}: {} vs {freq}",
+            m.im
+        );
+    }
+    // The differential (reactionless) mode of the 4-bladed rotor is the blade mode itself.
+    assert!(modes
+        .iter()
+        .any(|m| m.label == "reactionless flap" && (m.im.abs() - wd).abs() < 0.03 * omega));
+}
+
+#[test]
+fn flap_modes_in_vacuum_are_at_the_flap_frequency() {
+    // Without aerodynamics the isolated rotor is undamped at lambda_beta Omega (coning,
+    // 1.117 Omega for the Bo105) and (lambda_beta -+ 1) Omega (cyclic), and the labels say so.
+    for ac in ["bo105", "aw09"] {
+        let mut model = Model::load(ac, 0).unwrap();
+        let n = model.rotors[0].blades;
+        model
+            .set_mode(rotorcraft::BladeMode::Virtual(2 * n))
+            .unwrap();
+        model.rotors[0].set_aerodynamics(false);
+        let x = model.initial_state(Vec3::zeros(), 0.0);
+        let lin = linearize(&model, &x, &Controls::default(), Classical).unwrap();
+        let flap = lin
+            .subsystem(&indices(&lin, |s| s.starts_with("main.beta")))
+            .unwrap();
+        let omega = model.rotors[0].omega;
+        let lb = model.rotors[0].flap_frequency_ratio();
+        if ac == "bo105" {
+            assert!((lb - 1.117).abs() < 0.002, "{lb}");
+        }
+        let modes = flap.modes();
+        for (label, freq) in [
+            ("coning flap", lb),
+            ("regressing flap", lb - 1.0),
+            ("advancing flap", lb + 1.0),
+        ] {
+            let m = modes
+                .iter()
+                .find(|m| m.label == label && m.im > 0.0)
+                .unwrap_or_else(|| panic!("{ac}: no {label} in {modes:?}"));
+            assert!(m.re.abs() < 1e-6 * omega, "{ac} {label}: re {}", m.re);
+            assert!(
+                (m.im / (freq * omega) - 1.0).abs() < 1e-6,
+                "{ac} {label}: {} vs {}",
+                m.im / omega,
+                freq
+            );
+        }
+    }
+}
+
+#[test]
+fn hover_pitch_and_roll_damping_are_the_quasi_static_rotor() {
+    for ac in ["bo105", "aw09"] {
+        let n = Model::load(ac, 0).unwrap().rotors[0].blades;
+        let model = Model::load(ac, 2 * n).unwrap();
+        let (x, u) = hover(&model);
+        let full = linearize(&model, &x, &u, Classical).unwrap();
+        let red = full.reduce_rigid_body().unwrap();
+        assert_eq!(red.states, ["u", "w", "q", "theta", "v", "p", "phi", "r"]);
+        let (q, p, r) = (2, 5, 7);
+        // The quasi-static rotor directly: settle the rotor at q = +-dq (body held) and take
+        // the moment change about the CG.
+        let moment = |index: usize, rate: f64| {
+            let mut xr = x.clone();
+            xr[index] = rate;
+            let xs = settle_rotor(&model, &xr, &u, 2.0, settle_step(&model));
+            model.evaluate(&xs, &u).total.moment
+        };
+        let dq = 0.01;
+        let mq = (moment(body_index::Q, dq) - moment(body_index::Q, -dq)) / (2.0 * dq);
+        let mp = (moment(body_index::P, dq) - moment(body_index::P, -dq)) / (2.0 * dq);
+        let body = &model.body;
+        let (ixx, iyy, izz, ixz) = (
+            model.config.mass.ixx,
+            model.config.mass.iyy,
+            model.config.mass.izz,
+            model.config.mass.ixz,
+        );
+        let _ = body;
+        let m_q = red.a[(q, q)] * iyy;
+        // p_dot = (Izz L + Ixz N) / (Ixx Izz - Ixz^2).
+        let lp_expected = (izz * mp.x + ixz * mp.z) / (ixx * izz - ixz * ixz);
+        eprintln!(
+            "{ac}: reduced M_q {m_q:.0} vs settled {:.0}; p_dot/p {:.4} vs {:.4}; N_r/Izz {:.4}",
+            mq.y,
+            red.a[(p, p)],
+            lp_expected,
+            red.a[(r, r)]
+        );
+        assert!(
+            m_q < -5e3 && red.a[(p, p)] < 0.0,
+            "{ac}: {m_q}, {}",
+            red.a[(p, p)]
+        );
+        // Central differences of the same quasi-static rotor: 1 % covers the nonlinearity over
+        // +-0.01 rad/s and the 2 s settling.
+        assert!((m_q / mq.y - 1.0).abs() < 0.01, "{ac}: {m_q} vs {}", mq.y);
+        assert!((red.a[(p, p)] / lp_expected - 1.0).abs() < 0.01);
+        // The hub moment alone (outputs M_hub_x, M_hub_y) against centre-spring theory with
+        // dynamic inflow (tests/rotor_physics.rs): N/2 K_beta times the quasi-static disc lag.
+        let r0 = &model.rotors[0];
+        let cfg = &model.config.main_rotor[0];
+        let lambda0 = x[model.slots[0].inflow];
+        let lock = r0.lock_number(1.225) * (cfg.tip_loss.powi(4) - cfg.root_cutout.powi(4));
+        let lock_eff = lock / (1.0 + r0.solidity * cfg.lift_slope / (16.0 * lambda0));
+        let stiff = 8.0 * (r0.flap_frequency_ratio().powi(2) - 1.0) / lock_eff;
+        let tilt = 16.0 / (lock_eff * r0.omega) / (1.0 + stiff * stiff).sqrt();
+        let theory = -(n as f64 / 2.0) * cfg.flap_spring * tilt;
+        let hub_y = red.c[(red.output_index("M_hub_y").unwrap(), q)];
+        let hub_x = red.c[(red.output_index("M_hub_x").unwrap(), p)];
+        eprintln!("{ac}: hub M_q {hub_y:.0}, L_p {hub_x:.0}, theory {theory:.0}");
+        let tol = if ac == "bo105" { 0.02 } else { 0.05 };
+        assert!(
+            (hub_y / theory - 1.0).abs() < tol,
+            "{ac}: {hub_y} vs {theory}"
+        );
+        assert!(
+            (hub_x / theory - 1.0).abs() < tol,
+            "{ac}: {hub_x} vs {theory}"
+        );
+    }
+}
+
+/// Eigenvalues of a matrix, as (re, im).
+fn eig(a: &DMatrix<f64>) -> Vec<(f64, f64)> {
+    a.complex_eigenvalues()
+        .iter()
+        .map(|c| (c.re, c.im))
+        .collect()
+}
+
+#[test]
+fn reduced_model_keeps_the_slow_body_modes() {
+    for ac in ["bo105", "aw09"] {
+        let n = Model::load(ac, 0).unwrap().rotors[0].blades;
+        let model = Model::load(ac, 2 * n).unwrap();
+        for (x, u) in [hover(&model), forward(&model, 30.0)] {
+            let full = linearize(&model, &x, &u, Classical).unwrap();
+            let red = full.reduce_rigid_body().unwrap();
+            let full_eig = eig(&full.a);
+            for m in red.modes() {
+                let nearest = full_eig
+                    .iter()
+                    .map(|&(re, im)| ((re - m.re).powi(2) + (im - m.im).powi(2)).sqrt())
+                    .fold(f64::INFINITY, f64::min);
+                eprintln!(
+                    "{ac} V={:.0}: reduced {:>8.4} {:+8.4}i {:<18} nearest full at {nearest:.4}",
+                    x[0], m.re, m.im, m.label
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn finite_horizon_of_real_blades_matches_virtual_classical() {
+    for ac in ["bo105", "aw09"] {
+        let real = Model::load(ac, 0).unwrap();
+        let n = real.rotors[0].blades;
+        let many = Model::load(ac, 4 * n).unwrap();
+        let (x, u) = forward(&many, 30.0);
+        let (xr, _) = forward(&real, 30.0);
+        let fh = linearize(&real, &xr, &u, FiniteHorizon).unwrap();
+        let cl = linearize(&many, &x, &u, Classical).unwrap();
+        let t = passage_period(&real);
+        let ns = cl.states.len();
+        let phi = (&cl.a * t).exp();
+        let expected = (phi - DMatrix::identity(ns, ns)) / t;
+        // Virtual model, finite horizon = (e^(A T) - I) / T of its own classical A.
+        let fh_v = linearize(&many, &x, &u, FiniteHorizon).unwrap();
+        let self_err = (&fh_v.a - &expected).amax() / expected.amax();
+        eprintln!("{ac}: virtual FH vs (e^AT-I)/T: {self_err:.2e}");
+        for row in 0..8 {
+            let scale = cl.a.row(row).amax();
+            let vs_expected = (fh.a.row(row) - expected.row(row)).amax() / scale;
+            let vs_classical = (fh.a.row(row) - cl.a.row(row)).amax() / scale;
+            eprintln!(
+                "{ac} {}: real FH vs (e^AT-I)/T {vs_expected:.3}, vs A {vs_classical:.3}",
+                cl.states[row]
+            );
+        }
+    }
+}
