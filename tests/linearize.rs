@@ -208,32 +208,59 @@ fn hover_pitch_and_roll_damping_are_the_quasi_static_rotor() {
     }
 }
 
-/// Eigenvalues of a matrix, as (re, im).
-fn eig(a: &DMatrix<f64>) -> Vec<(f64, f64)> {
-    a.complex_eigenvalues()
-        .iter()
-        .map(|c| (c.re, c.im))
-        .collect()
-}
-
 #[test]
 fn reduced_model_keeps_the_slow_body_modes() {
+    use rotorcraft::analysis::condition::{FlightCondition, KNOT};
+    use rotorcraft::analysis::trim::{trim, TrimOptions};
     for ac in ["bo105", "aw09"] {
         let n = Model::load(ac, 0).unwrap().rotors[0].blades;
         let model = Model::load(ac, 2 * n).unwrap();
-        for (x, u) in [hover(&model), forward(&model, 30.0)] {
-            let full = linearize(&model, &x, &u, Classical).unwrap();
+        for speed in [0.0, 60.0, 120.0] {
+            let r = trim(
+                &model,
+                &FlightCondition::level(speed * KNOT, 0.0),
+                &TrimOptions::default(),
+            )
+            .unwrap();
+            let full = linearize(&model, &r.point.state, &r.point.controls, Classical).unwrap();
             let red = full.reduce_rigid_body().unwrap();
-            let full_eig = eig(&full.a);
+            let full_modes = full.modes();
+            // The slowest rotor or inflow mode of the full model.
+            let rotor_speed = full_modes
+                .iter()
+                .filter(|m| m.label.contains("flap") || m.label.contains("inflow"))
+                .map(|m| m.natural_frequency)
+                .fold(f64::INFINITY, f64::min);
             for m in red.modes() {
-                let nearest = full_eig
+                let nearest = full_modes
                     .iter()
-                    .map(|&(re, im)| ((re - m.re).powi(2) + (im - m.im).powi(2)).sqrt())
-                    .fold(f64::INFINITY, f64::min);
+                    .min_by(|a, b| {
+                        let da = (a.re - m.re).hypot(a.im - m.im);
+                        let db = (b.re - m.re).hypot(b.im - m.im);
+                        da.total_cmp(&db)
+                    })
+                    .unwrap();
+                let dist = (nearest.re - m.re).hypot(nearest.im - m.im);
                 eprintln!(
-                    "{ac} V={:.0}: reduced {:>8.4} {:+8.4}i {:<18} nearest full at {nearest:.4}",
-                    x[0], m.re, m.im, m.label
+                    "{ac} {speed} kt: reduced {:>8.4} {:+8.4}i {:<18} full {:>8.4} {:+8.4}i {:<18} |d| {dist:.4}",
+                    m.re, m.im, m.label, nearest.re, nearest.im, nearest.label
                 );
+                // Quasi-static condensation is first order in |lambda| / |lambda_rotor|: the
+                // modes at least three times slower than the slowest rotor or inflow mode
+                // (4 .. 9 rad/s here) must be there to a few percent (phugoid, spiral, Dutch
+                // roll, hover modes; measured: at most 0.02 rad/s). The heave, pitch and roll
+                // subsidences (2.5 .. 17 rad/s) merge with the regressing flap and inflow modes
+                // in the full model (hingeless rotors): no claim for them.
+                if m.natural_frequency < rotor_speed / 3.0 {
+                    assert!(
+                        dist < 0.03 * m.natural_frequency + 0.015,
+                        "{ac} {speed} kt: reduced {} {:+}i, nearest full {} {:+}i",
+                        m.re,
+                        m.im,
+                        nearest.re,
+                        nearest.im
+                    );
+                }
             }
         }
     }
@@ -257,14 +284,102 @@ fn finite_horizon_of_real_blades_matches_virtual_classical() {
         let fh_v = linearize(&many, &x, &u, FiniteHorizon).unwrap();
         let self_err = (&fh_v.a - &expected).amax() / expected.amax();
         eprintln!("{ac}: virtual FH vs (e^AT-I)/T: {self_err:.2e}");
+        // Same model both ways: only the RK4 error of the passage (5 deg steps, lambda h about
+        // 0.2 on the advancing flap mode) separates them.
+        assert!(self_err < 2e-3, "{ac}: {self_err}");
+        // The differential coordinate of an even-N rotor is not comparable: for the real blades
+        // it is the pattern (-1)^k on the blades, which turns with the rotor (cos 2(psi - psi_r)
+        // for N = 4), for virtual blades the fixed pattern cos(N psi / 2). Its columns are left
+        // out; every other column is the same physical coordinate in both models.
+        let cols: Vec<usize> = (0..ns)
+            .filter(|&c| !cl.states[c].contains("betad"))
+            .collect();
+        let sel = |m: &DMatrix<f64>, row: usize| m.select_columns(&cols).row(row).into_owned();
+        let mut largest_vs_classical = 0.0f64;
         for row in 0..8 {
-            let scale = cl.a.row(row).amax();
-            let vs_expected = (fh.a.row(row) - expected.row(row)).amax() / scale;
-            let vs_classical = (fh.a.row(row) - cl.a.row(row)).amax() / scale;
+            let scale = sel(&cl.a, row).amax();
+            let vs_expected = (sel(&fh.a, row) - sel(&expected, row)).amax() / scale;
+            let vs_classical = (sel(&fh.a, row) - sel(&cl.a, row)).amax() / scale;
             eprintln!(
                 "{ac} {}: real FH vs (e^AT-I)/T {vs_expected:.3}, vs A {vs_classical:.3}",
                 cl.states[row]
             );
+            // The real blades' passage average against the 4N-blade azimuth average: they differ
+            // by the products of the N/rev coefficients over the passage (measured: at most 2 %
+            // of the row size). Finite horizon is (e^(A T) - I) / T, not A.
+            assert!(vs_expected < 0.05, "{ac} {}: {vs_expected}", cl.states[row]);
+            largest_vs_classical = largest_vs_classical.max(vs_classical);
+        }
+        // And it is not A: the fast rotor modes (|lambda| T near 1) change the body rows by
+        // tens of percent (measured 16 .. 300 %). The seed paper's finite-horizon derivatives
+        // are therefore a different linear model from the classical one.
+        assert!(largest_vs_classical > 0.1, "{ac}: {largest_vs_classical}");
+    }
+}
+
+/// The 60 kt level trim of `model`.
+fn trim_60kt(model: &Model) -> rotorcraft::analysis::trim::TrimReport {
+    use rotorcraft::analysis::condition::{FlightCondition, KNOT};
+    use rotorcraft::analysis::trim::{trim, TrimOptions};
+    trim(
+        model,
+        &FlightCondition::level(60.0 * KNOT, 0.0),
+        &TrimOptions::default(),
+    )
+    .unwrap()
+}
+
+/// A 0.5 deg doublet on control `axis` (1 = theta1s, 2 = theta1c): +0.5 deg for 1 s, -0.5 deg
+/// for 1 s, then zero.
+fn doublet(axis: usize, t: f64) -> Controls {
+    let amp = if t < 1.0 {
+        deg(0.5)
+    } else if t < 2.0 {
+        -deg(0.5)
+    } else {
+        0.0
+    };
+    let mut a = [0.0; 4];
+    a[axis] = amp;
+    Controls::from_array(a)
+}
+
+#[test]
+fn virtual_blade_linear_model_predicts_its_own_doublet_response() {
+    use rotorcraft::analysis::metrics::norm_err;
+    use rotorcraft::physics::integrator::simulate;
+    for ac in ["bo105", "aw09"] {
+        let n = Model::load(ac, 0).unwrap().rotors[0].blades;
+        for n_v in [2 * n, 3 * n] {
+            let model = Model::load(ac, n_v).unwrap();
+            let report = trim_60kt(&model);
+            let (x0, u0) = (&report.point.state, report.point.controls);
+            let lin = linearize(&model, x0, &u0, Classical).unwrap();
+            let dt = 0.005;
+            for (axis, name) in [(1, "longitudinal"), (2, "lateral")] {
+                let add = |t: f64| {
+                    let d = doublet(axis, t).to_array();
+                    let b = u0.to_array();
+                    Controls::from_array([b[0] + d[0], b[1] + d[1], b[2] + d[2], b[3] + d[3]])
+                };
+                let nl = simulate(&model, x0, 5.0, dt, add).unwrap();
+                let ln = lin
+                    .simulate(&vec![0.0; lin.states.len()], |t| doublet(axis, t), dt, 5.0)
+                    .unwrap();
+                assert_eq!(nl.times.len(), ln.times.len());
+                for (state, index) in [("p", body_index::P), ("q", body_index::Q)] {
+                    let reference: Vec<f64> = nl.states.iter().map(|x| x[index]).collect();
+                    let j = lin.state_index(state).unwrap();
+                    let linear: Vec<f64> = ln.states.iter().map(|x| x[j]).collect();
+                    let e = norm_err(&reference, &linear);
+                    let peak = reference.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                    eprintln!(
+                        "{ac} N_V={n_v} {name} doublet: NormErr {state} {e:.3} % (peak {:.2} deg/s)",
+                        peak.to_degrees()
+                    );
+                    assert!(e < 2.0, "{ac} N_V={n_v} {name}: NormErr {state} = {e} %");
+                }
+            }
         }
     }
 }

@@ -20,8 +20,12 @@
 //! - [`LinearizationMethod::FiniteHorizon`]: the seed paper's derivatives averaged over one blade
 //!   passage T = 2 pi / (N Omega): the initial state (or input) is perturbed by +-delta, one
 //!   passage is simulated ([`simulate_passage`]), and the columns of A and C are the central
-//!   differences of the mean derivative (x(T) - x(0)) / T and of the mean outputs. Allowed for
-//!   virtual blades too, where it gives (e^(A T) - I) / T instead of A: the same slow dynamics,
+//!   differences of the mean derivative (S x(T) - x(0)) / T and of the mean outputs (S relabels
+//!   the blades by one passage: the differential coordinate of an even-N rotor changes sign, see
+//!   [`crate::analysis::passage`]; for real blades I + T A is then the passage monodromy matrix
+//!   whose eigenvalues are the Floquet multipliers). Allowed for
+//!   virtual blades too (without the relabelling: virtual blades do not move), where it gives
+//!   (e^(A T) - I) / T instead of A: the same slow dynamics,
 //!   but the fast rotor and inflow rows are distorted by |lambda| T of order one. It exists for
 //!   the real blades, whose f is periodic; for virtual blades use the classical method.
 //!
@@ -32,6 +36,7 @@
 use crate::analysis::passage::simulate_passage;
 use crate::physics::model::{body_index, Controls, Model, ModelError};
 use crate::physics::output_names::Output;
+use crate::physics::rotor::mbc::BladeMode;
 use nalgebra::{DMatrix, DVector};
 
 /// How the Jacobians are taken.
@@ -200,7 +205,17 @@ pub fn linearize(
             LinearizationMethod::FiniteHorizon => {
                 let p = simulate_passage(model, x, u, true)?;
                 let y = p.mean_outputs.expect("outputs were asked for");
-                (p.mean_derivative, y)
+                // The passage relabels the blades (betad of an even-N rotor flips sign), which
+                // is the periodic orbit of the real blades only: virtual blades do not move, so
+                // their mean derivative is the plain (x(T) - x(0)) / T.
+                let d = match model.mode {
+                    BladeMode::Real => p.mean_derivative,
+                    BladeMode::Virtual(_) => {
+                        let t = p.period;
+                        p.x_end.iter().zip(x).map(|(e, s)| (e - s) / t).collect()
+                    }
+                };
+                (d, y)
             }
         };
         let xd: Vec<f64> = idx.iter().map(|&i| xd[i]).collect();

@@ -20,12 +20,16 @@
 //! `regressing flap` (cyclic flap, |Im| below Omega, i.e. near (lambda_beta - 1) Omega),
 //! `advancing flap` (near (lambda_beta + 1) Omega), `reactionless flap` (beta2.., betad),
 //! `uniform inflow`, `cyclic inflow`, prefixed with the rotor name when there are several rotors.
-//! A body group dominant: longitudinal (u, w, pitch) oscillatory below 1 rad/s with u or pitch
+//! A body group dominant: longitudinal (u, w, pitch) oscillatory below 1 rad/s with u
 //! dominant is the `phugoid`, otherwise the `short period`; real: `pitch subsidence`,
-//! `heave subsidence`, `surge subsidence`. Lateral (v, roll, yaw) oscillatory with a yaw share
-//! of at least 0.3 is the `Dutch roll`, otherwise the `roll/sway oscillation` (a hover mode);
-//! real and slow (|lambda| < 0.3 rad/s) with roll or yaw dominant is the `spiral`; faster:
-//! `roll subsidence`, `yaw subsidence`, `sway subsidence`.
+//! `heave subsidence`, `surge subsidence`. Lateral (v, roll, yaw) oscillatory is the
+//! `Dutch roll` in forward flight (airspeed >= 10 m/s), the `lateral hover oscillation` below;
+//! real: `roll subsidence` (roll dominant), `spiral` (yaw dominant, slower than 0.3 rad/s, in
+//! forward flight), `yaw subsidence`, `sway subsidence`.
+//!
+//! The labels are a reading aid, not a classification theorem: single-rotor helicopters couple
+//! the axes strongly (the phugoid carries yaw and roll, the heave subsidence pitch), so a mode
+//! can show several large groups. [`Mode::participation`] gives the weights behind each label.
 
 use crate::analysis::linearize::{LinearModel, StateKind};
 use nalgebra::{Complex, DMatrix, DVector};
@@ -63,8 +67,21 @@ fn is_oscillatory(l: Complex<f64>) -> bool {
 /// The eigenvector of `a` for the eigenvalue `lambda`, by inverse iteration (unit norm).
 pub fn eigenvector(a: &DMatrix<f64>, lambda: Complex<f64>) -> DVector<Complex<f64>> {
     let n = a.nrows();
+    let start = DVector::from_fn(n, |i, _| Complex::new(1.0 + 0.1 * i as f64, 0.0));
+    inverse_iteration(a, lambda, &[start]).remove(0)
+}
+
+/// Inverse iteration for `lambda` from each start vector: three steps of
+/// v <- (A - sigma I)^-1 v, sigma a hair off lambda (moved further off if the shifted matrix is
+/// numerically singular). For a repeated eigenvalue each start converges to its own projection
+/// on the eigenspace.
+fn inverse_iteration(
+    a: &DMatrix<f64>,
+    lambda: Complex<f64>,
+    starts: &[DVector<Complex<f64>>],
+) -> Vec<DVector<Complex<f64>>> {
+    let n = a.nrows();
     let scale = a.amax().max(1.0);
-    let mut v = DVector::from_fn(n, |i, _| Complex::new(1.0 + 0.1 * i as f64, 0.0));
     for offset in [1e-10, 1e-8, 1e-6] {
         let sigma = lambda + Complex::new(offset * scale, offset * scale);
         let mut m: DMatrix<Complex<f64>> = a.map(|x| Complex::new(x, 0.0));
@@ -72,28 +89,73 @@ pub fn eigenvector(a: &DMatrix<f64>, lambda: Complex<f64>) -> DVector<Complex<f6
             m[(i, i)] -= sigma;
         }
         let lu = m.lu();
-        let mut ok = true;
-        for _ in 0..3 {
-            match lu.solve(&v) {
-                Some(w) if w.iter().all(|c| c.re.is_finite() && c.im.is_finite()) => {
+        let solved: Option<Vec<_>> = starts
+            .iter()
+            .map(|start| {
+                let mut v = start.clone();
+                for _ in 0..3 {
+                    let w = lu.solve(&v)?;
                     let norm = w.norm();
-                    if norm == 0.0 {
-                        ok = false;
-                        break;
+                    if !(norm.is_finite() && norm > 0.0) {
+                        return None;
                     }
                     v = w.unscale(norm);
                 }
-                _ => {
-                    ok = false;
-                    break;
-                }
-            }
-        }
-        if ok {
+                Some(v)
+            })
+            .collect();
+        if let Some(v) = solved {
             return v;
         }
     }
-    v
+    starts.iter().map(|s| s.normalize()).collect()
+}
+
+/// Eigenvectors for a cluster of `k` equal eigenvalues (e.g. coning and differential flap of a
+/// rotor in hover): the projections of every unit vector on the eigenspace, the `k` purest
+/// (largest gap between their first and second degree-of-freedom group) that are linearly
+/// independent. A basis of the eigenspace in which each vector belongs to one group as far as
+/// the eigenspace allows, so each gets its own label.
+fn cluster_vectors(
+    lin: &LinearModel,
+    lambda: Complex<f64>,
+    k: usize,
+) -> Vec<DVector<Complex<f64>>> {
+    let n = lin.a.nrows();
+    let starts: Vec<DVector<Complex<f64>>> = (0..n)
+        .map(|s| DVector::from_fn(n, |i, _| Complex::new(if i == s { 1.0 } else { 0.0 }, 0.0)))
+        .collect();
+    let mut candidates: Vec<(f64, DVector<Complex<f64>>)> =
+        inverse_iteration(&lin.a, lambda, &starts)
+            .into_iter()
+            .map(|v| {
+                let g = participation(lin, &v, lambda.norm());
+                let second = g.get(1).map(|x| x.1).unwrap_or(0.0);
+                (1.0 - second, v)
+            })
+            .collect();
+    candidates.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let mut basis: Vec<DVector<Complex<f64>>> = Vec::new();
+    let mut chosen = Vec::new();
+    for (_, v) in candidates {
+        let mut r = v.clone();
+        for q in &basis {
+            let c = q.dotc(&r);
+            r -= q * c;
+        }
+        let norm = r.norm();
+        if norm > 0.3 {
+            basis.push(r.unscale(norm));
+            chosen.push(v);
+            if chosen.len() == k {
+                break;
+            }
+        }
+    }
+    while chosen.len() < k {
+        chosen.push(eigenvector(&lin.a, lambda));
+    }
+    chosen
 }
 
 /// The weight of each degree-of-freedom group in the eigenvector `v` of `lambda`.
@@ -160,6 +222,12 @@ fn weight(groups: &[(String, f64)], name: &str) -> f64 {
 
 const BODY_GROUPS: [&str; 6] = ["u", "w", "pitch", "v", "roll", "yaw"];
 
+/// Airspeed at the operating point, m/s (0 if the model has no velocity states).
+fn airspeed(lin: &LinearModel) -> f64 {
+    let get = |name: &str| lin.state_index(name).map(|i| lin.x_op[i]).unwrap_or(0.0);
+    (get("u").powi(2) + get("v").powi(2) + get("w").powi(2)).sqrt()
+}
+
 /// The label of a mode from its eigenvalue and participation (rules in the module docs).
 fn label(lin: &LinearModel, lambda: Complex<f64>, groups: &[(String, f64)]) -> String {
     let Some((top, _)) = groups.first() else {
@@ -194,9 +262,10 @@ fn label(lin: &LinearModel, lambda: Complex<f64>, groups: &[(String, f64)]) -> S
     let w = |g: &str| weight(groups, g);
     let lon = w("u").max(w("w")).max(w("pitch"));
     let lat = w("v").max(w("roll")).max(w("yaw"));
+    let forward_flight = airspeed(lin) >= 10.0;
     let s = if lon >= lat {
         if osc {
-            if wn < 1.0 && w("u").max(w("pitch")) >= w("w") {
+            if wn < 1.0 && w("u") >= w("w").max(w("pitch")) {
                 "phugoid"
             } else {
                 "short period"
@@ -209,17 +278,19 @@ fn label(lin: &LinearModel, lambda: Complex<f64>, groups: &[(String, f64)]) -> S
             "surge subsidence"
         }
     } else if osc {
-        if w("yaw") >= 0.3 {
+        if forward_flight {
             "Dutch roll"
         } else {
-            "roll/sway oscillation"
+            "lateral hover oscillation"
         }
-    } else if wn < 0.3 && w("roll").max(w("yaw")) >= w("v") {
-        "spiral"
     } else if w("roll") >= w("yaw").max(w("v")) {
         "roll subsidence"
     } else if w("yaw") >= w("v") {
-        "yaw subsidence"
+        if forward_flight && wn < 0.3 {
+            "spiral"
+        } else {
+            "yaw subsidence"
+        }
     } else {
         "sway subsidence"
     };
@@ -230,10 +301,35 @@ fn label(lin: &LinearModel, lambda: Complex<f64>, groups: &[(String, f64)]) -> S
 pub fn modes(lin: &LinearModel) -> Vec<Mode> {
     let mut eig: Vec<Complex<f64>> = lin.a.complex_eigenvalues().iter().copied().collect();
     eig.sort_by(|a, b| a.norm().total_cmp(&b.norm()).then(b.im.total_cmp(&a.im)));
+    // Eigenvalues equal to round-off form a cluster that shares one eigenspace; a conjugate
+    // pair shares the eigenvector magnitudes, so every vector is taken for Im >= 0.
+    let same = |a: Complex<f64>, b: Complex<f64>| (a - b).norm() < 1e-7 * (1.0 + a.norm());
+    let upper: Vec<Complex<f64>> = eig.iter().map(|l| Complex::new(l.re, l.im.abs())).collect();
+    let mut vectors: Vec<Option<DVector<Complex<f64>>>> = vec![None; eig.len()];
+    for i in 0..eig.len() {
+        if vectors[i].is_some() {
+            continue;
+        }
+        let members: Vec<usize> = (i..eig.len())
+            .filter(|&j| {
+                vectors[j].is_none()
+                    && same(upper[i], upper[j])
+                    && eig[j].im.signum() == eig[i].im.signum()
+            })
+            .collect();
+        let vs = if members.len() == 1 {
+            vec![eigenvector(&lin.a, upper[i])]
+        } else {
+            cluster_vectors(lin, upper[i], members.len())
+        };
+        for (j, v) in members.into_iter().zip(vs) {
+            vectors[j] = Some(v);
+        }
+    }
     eig.into_iter()
-        .map(|l| {
-            // Conjugates share the eigenvector magnitudes; label from Im >= 0.
-            let v = eigenvector(&lin.a, Complex::new(l.re, l.im.abs()));
+        .zip(vectors)
+        .map(|(l, v)| {
+            let v = v.expect("every eigenvalue has a vector");
             let groups = participation(lin, &v, l.norm());
             let wn = l.norm();
             let osc = is_oscillatory(l);
