@@ -370,7 +370,7 @@ impl LinearModel {
             // quasi-static solution.
             let svd = a_rr.clone().svd(false, false);
             let (smax, smin) = (svd.singular_values.max(), svd.singular_values.min());
-            if !(smin > 1e-12 * smax) {
+            if smin.is_nan() || smin <= 1e-12 * smax {
                 return Err(ModelError::BadInput(format!(
                     "rigid-body reduction: the rotor/inflow block is singular \
                      (singular values {smin:.3e} .. {smax:.3e})"

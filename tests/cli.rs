@@ -1,0 +1,361 @@
+//! The `rotorcraft` CLI (DESIGN.md 7): JSON keys and values, CSV of the sweep, and every
+//! failure path (non-zero exit, one line on stderr that names the problem).
+
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rotorcraft"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("one JSON document on stdout")
+}
+
+/// Fails with one stderr line that contains every word of `expect`.
+fn fails(args: &[&str], expect: &[&str]) {
+    let out = run(args);
+    assert!(!out.status.success(), "{args:?} succeeded");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: stderr {err:?}"
+    );
+    for word in expect {
+        assert!(
+            err.contains(word),
+            "{args:?}: {err:?} does not name {word:?}"
+        );
+    }
+    assert!(out.stdout.is_empty(), "{args:?}: stdout {:?}", out.stdout);
+}
+
+#[test]
+fn trim_json_has_the_contract_keys_and_sane_hover_values() {
+    let v = json(&[
+        "trim",
+        "--aircraft",
+        "bo105",
+        "--speed",
+        "0",
+        "--blades",
+        "8",
+        "--json",
+    ]);
+    for key in [
+        "converged",
+        "iterations",
+        "residual",
+        "wall_time_s",
+        "controls_deg",
+        "attitude_deg",
+        "flapping_deg",
+        "power_kw",
+        "periodicity_error",
+        "method",
+        "n_v",
+        "aircraft",
+        "speed_kt",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key} in {v}");
+    }
+    assert_eq!(v["converged"], true);
+    assert_eq!(v["n_v"], 8);
+    assert_eq!(v["method"], "virtual");
+    assert!(v["residual"].as_f64().unwrap() < 1e-8);
+    // NASA CR-3144 hover (2096 kg): collective about 14.3 deg, tail rotor about 10 deg,
+    // attitude theta +2.6, phi -3.0 deg.
+    let c = &v["controls_deg"];
+    let theta0 = c["theta0"].as_f64().unwrap();
+    assert!((12.0..16.5).contains(&theta0), "collective {theta0}");
+    let tr = c["theta0tr"].as_f64().unwrap();
+    assert!((5.0..13.0).contains(&tr), "tail rotor {tr}");
+    for k in ["theta1s", "theta1c"] {
+        assert!(c[k].as_f64().unwrap().abs() < 3.0, "{k} in hover: {}", c[k]);
+    }
+    let phi = v["attitude_deg"]["phi"].as_f64().unwrap();
+    assert!((-5.0..0.0).contains(&phi), "hover roll attitude {phi}");
+    for k in ["beta0", "beta1c", "beta1s"] {
+        assert!(v["flapping_deg"][k].is_number());
+    }
+    let power = v["power_kw"].as_f64().unwrap();
+    assert!((200.0..500.0).contains(&power), "hover power {power} kW");
+}
+
+#[test]
+fn real_blade_trim_reports_the_periodic_method() {
+    let v = json(&[
+        "trim",
+        "--aircraft",
+        "aw09",
+        "--speed",
+        "60",
+        "--blades",
+        "real",
+        "--json",
+    ]);
+    assert_eq!(v["n_v"], 0);
+    assert_eq!(v["method"], "periodic");
+    assert!(v["periodicity_error"].as_f64().unwrap() < 1e-6);
+    // The readable table works too.
+    let out = run(&[
+        "trim",
+        "--aircraft",
+        "aw09",
+        "--speed",
+        "60",
+        "--blades",
+        "10",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("theta0") && text.contains("power"), "{text}");
+}
+
+#[test]
+fn linearize_json_has_matrices_with_the_named_dimensions() {
+    let v = json(&[
+        "linearize",
+        "--aircraft",
+        "bo105",
+        "--speed",
+        "60",
+        "--blades",
+        "8",
+        "--method",
+        "classical",
+        "--json",
+    ]);
+    let n = v["states"].as_array().unwrap().len();
+    let m = v["inputs"].as_array().unwrap().len();
+    let p = v["outputs"].as_array().unwrap().len();
+    assert_eq!((n, m), (8 + 2 * 4 + 3, 4));
+    assert_eq!(v["inputs"][1], "theta1s");
+    for (key, rows, cols) in [("A", n, n), ("B", n, m), ("C", p, n), ("D", p, m)] {
+        let a = v[key].as_array().unwrap();
+        assert_eq!(a.len(), rows, "{key}");
+        assert!(
+            a.iter().all(|r| r.as_array().unwrap().len() == cols),
+            "{key}"
+        );
+    }
+    let eig = v["eigenvalues"].as_array().unwrap();
+    assert_eq!(eig.len(), n);
+    assert!(eig
+        .iter()
+        .all(|e| e["re"].is_number() && e["im"].is_number()));
+    assert!(v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|m| m["label"].is_string()));
+
+    let r = json(&[
+        "linearize",
+        "--aircraft",
+        "bo105",
+        "--speed",
+        "60",
+        "--blades",
+        "8",
+        "--method",
+        "classical",
+        "--reduce",
+        "rigid-body",
+        "--json",
+    ]);
+    let states: Vec<&str> = r["states"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_str().unwrap())
+        .collect();
+    assert_eq!(states, ["u", "w", "q", "theta", "v", "p", "phi", "r"]);
+    // Pitch damping M_q / Iyy of the reduced model is negative (hub damping).
+    assert!(r["A"][2][2].as_f64().unwrap() < 0.0);
+
+    let f = json(&[
+        "linearize",
+        "--aircraft",
+        "aw09",
+        "--speed",
+        "60",
+        "--blades",
+        "real",
+        "--method",
+        "finite-horizon",
+        "--json",
+    ]);
+    assert_eq!(f["method"], "finite-horizon");
+    assert_eq!(f["A"].as_array().unwrap().len(), 8 + 2 * 5 + 3);
+}
+
+#[test]
+fn sweep_writes_csv_with_continuation_and_json_on_request() {
+    let dir = std::env::temp_dir().join(format!("rotorcraft-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("sweep.csv");
+    let out = run(&[
+        "sweep",
+        "--aircraft",
+        "bo105",
+        "--blades",
+        "8",
+        "--from",
+        "0",
+        "--to",
+        "60",
+        "--step",
+        "30",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 4, "{text}");
+    let header: Vec<&str> = lines[0].split(',').collect();
+    for col in [
+        "speed_kt",
+        "iterations",
+        "wall_time_s",
+        "theta0_deg",
+        "theta1s_deg",
+        "theta1c_deg",
+        "theta0tr_deg",
+        "phi_deg",
+        "theta_deg",
+        "beta0_deg",
+        "beta1c_deg",
+        "beta1s_deg",
+        "power_kw",
+    ] {
+        assert!(header.contains(&col), "{col} not in {header:?}");
+    }
+    let speed: Vec<f64> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(speed, [0.0, 30.0, 60.0]);
+    std::fs::remove_dir_all(&dir).ok();
+
+    let v = json(&[
+        "sweep",
+        "--aircraft",
+        "bo105",
+        "--blades",
+        "8",
+        "--from",
+        "0",
+        "--to",
+        "60",
+        "--step",
+        "30",
+        "--json",
+    ]);
+    let a = v.as_array().unwrap();
+    assert_eq!(a.len(), 3);
+    // Power falls from hover to 60 kt (induced power), the collective with it.
+    let p = |i: usize| a[i]["power_kw"].as_f64().unwrap();
+    assert!(p(2) < p(0), "{} vs {}", p(2), p(0));
+}
+
+#[test]
+fn bad_input_exits_non_zero_with_one_line_naming_the_problem() {
+    let trim = |aircraft: &str, speed: &str, blades: &str| {
+        vec![
+            "trim".to_string(),
+            "--aircraft".into(),
+            aircraft.into(),
+            "--speed".into(),
+            speed.into(),
+            "--blades".into(),
+            blades.into(),
+        ]
+    };
+    let call = |args: Vec<String>, expect: &[&str]| {
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        fails(&a, expect);
+    };
+    call(
+        trim("nosuchcopter", "60", "8"),
+        &["nosuchcopter", "unknown aircraft"],
+    );
+    call(trim("bo105", "60", "3"), &["N_V = 3", "4-bladed"]);
+    call(trim("aw09", "60", "1"), &["N_V = 1", "5-bladed"]);
+    call(trim("bo105", "-10", "8"), &["speed", "out of range"]);
+    call(trim("bo105", "400", "8"), &["speed", "out of range"]);
+    // The same checks guard linearize and sweep.
+    fails(
+        &[
+            "linearize",
+            "--aircraft",
+            "bo105",
+            "--speed",
+            "500",
+            "--blades",
+            "8",
+            "--json",
+        ],
+        &["out of range"],
+    );
+    fails(
+        &[
+            "sweep",
+            "--aircraft",
+            "bo105",
+            "--blades",
+            "8",
+            "--from",
+            "0",
+            "--to",
+            "300",
+            "--step",
+            "100",
+        ],
+        &["200 kt", "out of range"],
+    );
+    fails(
+        &[
+            "sweep",
+            "--aircraft",
+            "bo105",
+            "--blades",
+            "2",
+            "--from",
+            "0",
+            "--to",
+            "10",
+            "--step",
+            "10",
+        ],
+        &["N_V = 2"],
+    );
+    // A broken config file: a TOML syntax error, and a valid TOML with a missing section.
+    let dir = std::env::temp_dir().join(format!("rotorcraft-cli-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let broken = dir.join("broken.toml");
+    std::fs::write(&broken, "name = \"x\"\n[mass\nmass = 1\n").unwrap();
+    call(trim(broken.to_str().unwrap(), "60", "8"), &["broken.toml"]);
+    let empty = dir.join("incomplete.toml");
+    std::fs::write(&empty, "name = \"x\"\n").unwrap();
+    call(
+        trim(empty.to_str().unwrap(), "60", "8"),
+        &["incomplete.toml"],
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
