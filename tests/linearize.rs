@@ -15,7 +15,7 @@ use rotorcraft::{Controls, Model};
 
 use LinearizationMethod::{Classical, FiniteHorizon};
 
-/// Indices of the states whose names start with `prefix` (e.g. "main.beta").
+/// Indices of the states whose names pass `keep`.
 fn indices(lin: &LinearModel, keep: impl Fn(&str) -> bool) -> Vec<usize> {
     (0..lin.states.len())
         .filter(|&i| keep(&lin.states[i]))
