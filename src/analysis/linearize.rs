@@ -36,7 +36,6 @@
 use crate::analysis::passage::simulate_passage;
 use crate::physics::model::{body_index, Controls, Model, ModelError};
 use crate::physics::output_names::Output;
-use crate::physics::rotor::mbc::BladeMode;
 use nalgebra::{DMatrix, DVector};
 
 /// How the Jacobians are taken.
@@ -203,18 +202,10 @@ pub fn linearize(
                 (ev.x_dot, y)
             }
             LinearizationMethod::FiniteHorizon => {
+                // The passage relabels the blades of real even-N rotors only (see passage.rs).
                 let p = simulate_passage(model, x, u, true)?;
                 let y = p.mean_outputs.expect("outputs were asked for");
-                // The passage relabels the blades (betad of an even-N rotor flips sign), which
-                // is the periodic orbit of the real blades only: virtual blades do not move, so
-                // their mean derivative is the plain (x(T) - x(0)) / T.
-                let d = match model.mode {
-                    BladeMode::Real => p.mean_derivative,
-                    BladeMode::Virtual(_) => {
-                        let t = p.period;
-                        p.x_end.iter().zip(x).map(|(e, s)| (e - s) / t).collect()
-                    }
-                };
+                let d = p.mean_derivative;
                 (d, y)
             }
         };

@@ -153,4 +153,16 @@ mod tests {
             crate::physics::output_names::Output::ALL.len()
         );
     }
+
+    #[test]
+    fn only_real_even_blade_rotors_relabel_the_differential_coordinate() {
+        let real = Model::load("bo105", 0).unwrap();
+        let s = real.slots[0];
+        assert_eq!(
+            sign_flipped_states(&real),
+            vec![s.flap + 3, s.flap_rate + 3]
+        );
+        assert!(sign_flipped_states(&Model::load("bo105", 8).unwrap()).is_empty());
+        assert!(sign_flipped_states(&Model::load("aw09", 0).unwrap()).is_empty());
+    }
 }
