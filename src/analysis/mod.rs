@@ -16,6 +16,9 @@
 //! ```
 
 pub mod condition;
+pub mod linearize;
+pub mod metrics;
+pub mod modes;
 pub mod passage;
 pub mod periodic;
 pub mod problem;

@@ -13,6 +13,7 @@
 
 use crate::physics::integrator::rk4_step;
 use crate::physics::model::{Controls, Model, ModelError};
+use crate::physics::rotor::mbc::BladeMode;
 use std::f64::consts::PI;
 
 /// Azimuth resolved by one RK4 step of the passage, deg (DESIGN.md 3.7).
@@ -51,8 +52,12 @@ pub fn passage_steps(model: &Model) -> usize {
 }
 
 /// Indices of the states that change sign when the blades are relabelled by one passage: the
-/// differential flap coordinate and its rate of every even-N main rotor.
+/// differential flap coordinate and its rate of every even-N main rotor, with real blades
+/// only (virtual blades do not move, so nothing is relabelled).
 pub fn sign_flipped_states(model: &Model) -> Vec<usize> {
+    if model.mode != BladeMode::Real {
+        return Vec::new();
+    }
     model
         .slots
         .iter()
@@ -147,5 +152,17 @@ mod tests {
             p.mean_outputs.unwrap().len(),
             crate::physics::output_names::Output::ALL.len()
         );
+    }
+
+    #[test]
+    fn only_real_even_blade_rotors_relabel_the_differential_coordinate() {
+        let real = Model::load("bo105", 0).unwrap();
+        let s = real.slots[0];
+        assert_eq!(
+            sign_flipped_states(&real),
+            vec![s.flap + 3, s.flap_rate + 3]
+        );
+        assert!(sign_flipped_states(&Model::load("bo105", 8).unwrap()).is_empty());
+        assert!(sign_flipped_states(&Model::load("aw09", 0).unwrap()).is_empty());
     }
 }
