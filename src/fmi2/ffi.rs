@@ -358,6 +358,15 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
 // Getters and setters
 // ---------------------------------------------------------------------------------------------
 
+/// The value references and the output array of an fmi2GetXXX call.
+unsafe fn get_arrays<'a, T>(
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+) -> Result<(&'a [Fmi2ValueReference], &'a mut [T]), String> {
+    unsafe { Ok((slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?)) }
+}
+
 macro_rules! getter {
     ($name:ident, $function:ident, $c_type:ty, $rust:ty, $default:expr, $method:ident, $to_c:expr) => {
         #[no_mangle]
@@ -370,9 +379,7 @@ macro_rules! getter {
             let f = Function::$function;
             unsafe {
                 with_instance(c, f, |comp| {
-                    let (vrs, out) = match slice(vr, nvr, "vr[]")
-                        .and_then(|v| Ok((v, slice_mut(value, nvr, "value[]")?)))
-                    {
+                    let (vrs, out) = match get_arrays(vr, nvr, value) {
                         Ok(p) => p,
                         Err(e) => return reject(comp, f, &e),
                     };
@@ -429,9 +436,7 @@ pub unsafe extern "C" fn fmi2GetString(
     let f = Function::GetString;
     unsafe {
         with_instance(c, f, |comp| {
-            let (vrs, out) = match slice(vr, nvr, "vr[]")
-                .and_then(|v| Ok((v, slice_mut(value, nvr, "value[]")?)))
-            {
+            let (vrs, out) = match get_arrays(vr, nvr, value) {
                 Ok(p) => p,
                 Err(e) => return reject(comp, f, &e),
             };
