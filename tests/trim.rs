@@ -328,3 +328,87 @@ fn singular_jacobian_names_its_cause() {
     let e = solve_with(&model, &problem, start, &TrimOptions::default()).unwrap_err();
     assert!(e.to_string().contains("must be equal"), "{e}");
 }
+
+/// The Bo105 with its blade count changed at equal solidity (chord scaled by 4/N).
+fn bo105_with_blades(blades: usize, n_v: usize) -> Model {
+    let text = rotorcraft::physics::config::builtin("bo105")
+        .unwrap()
+        .replacen("blades = 4", &format!("blades = {blades}"), 1)
+        .replacen(
+            "chord = 0.27",
+            &format!("chord = {}", 0.27 * 4.0 / blades as f64),
+            1,
+        );
+    let config = rotorcraft::physics::config::from_toml_str(&text, "bo105 variant").unwrap();
+    Model::new(&config, rotorcraft::BladeMode::from_n_v(n_v)).unwrap()
+}
+
+/// Largest |difference| of the controls and attitudes of two trims, rad.
+fn trim_difference(a: &TrimReport, b: &TrimReport) -> f64 {
+    let (ca, cb) = (a.point.controls.to_array(), b.point.controls.to_array());
+    let controls = (0..4).map(|k| (ca[k] - cb[k]).abs());
+    let attitude = [Output::Phi, Output::Theta].map(|o| (a.output(o) - b.output(o)).abs());
+    controls.chain(attitude).fold(0.0, f64::max)
+}
+
+/// The virtual trim converges in N_V to the periodic trim when the multi-blade coordinates can
+/// hold the real blades' flapping: N = 5 and 6 agree to 0.01 deg at 120 kt. With N = 3 (no
+/// 2/rev coordinate) and N = 4 (the differential coordinate holds only cos 2 psi on virtual
+/// blades) the N/2-per-rev flapping of the real blades is partly lost and the limit differs.
+#[test]
+fn virtual_trim_limit_against_periodic_trim_depends_on_the_blade_count() {
+    let c = FlightCondition::level(120.0 * KNOT, 0.0);
+    let options = TrimOptions::default();
+    let mut gap = Vec::new();
+    for blades in [3, 4, 5, 6] {
+        let real = trim(&bo105_with_blades(blades, 0), &c, &options).unwrap();
+        let virt = trim(&bo105_with_blades(blades, 4 * blades), &c, &options).unwrap();
+        gap.push(trim_difference(&real, &virt).to_degrees());
+        println!(
+            "N = {blades}: periodic vs N_V = 4N, largest control/attitude gap {:.4} deg",
+            gap.last().unwrap()
+        );
+    }
+    assert!(
+        gap[2] < 0.01 && gap[3] < 0.01,
+        "N = 5, 6: {:.4} {:.4} deg",
+        gap[2],
+        gap[3]
+    );
+    assert!(
+        gap[0] > 0.05 && gap[1] > 0.2,
+        "N = 3, 4: {:.4} {:.4} deg",
+        gap[0],
+        gap[1]
+    );
+}
+
+/// The real 4-bladed rotor flaps 2/rev with a sine part, which virtual blades (differential
+/// coordinate times cos 2 psi_k) cannot hold: blade 1's harmonics over one revolution from the
+/// periodic trim at 120 kt.
+#[test]
+fn real_four_blade_rotor_flaps_two_per_rev_with_a_sine_part() {
+    let model = Model::load("bo105", 0).unwrap();
+    let r = trim(
+        &model,
+        &FlightCondition::level(120.0 * KNOT, 0.0),
+        &TrimOptions::default(),
+    )
+    .unwrap();
+    let s = model.slots[0];
+    let steps = 72;
+    let dt = std::f64::consts::TAU / model.rotors[0].omega / steps as f64;
+    let mut x = r.point.state.clone();
+    let (mut c2, mut s2) = (0.0, 0.0);
+    for _ in 0..steps {
+        let psi = x[s.azimuth];
+        let b = &x[s.flap..s.flap + 4];
+        let beta = b[0] + b[1] * psi.sin() + b[2] * psi.cos() + b[3];
+        c2 += beta * (2.0 * psi).cos() * 2.0 / steps as f64;
+        s2 += beta * (2.0 * psi).sin() * 2.0 / steps as f64;
+        x = rotorcraft::physics::integrator::rk4_step(&model, &x, &r.point.controls, dt);
+    }
+    let (c2, s2) = (c2.to_degrees(), s2.to_degrees());
+    println!("blade 1 at 120 kt: beta2c {c2:.4} deg, beta2s {s2:.4} deg");
+    assert!(c2 < -0.1 && s2 > 0.05, "beta2c {c2:.4}, beta2s {s2:.4} deg");
+}

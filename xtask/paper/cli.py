@@ -4,6 +4,10 @@ import json
 import subprocess
 
 
+def number(value):
+    return value if isinstance(value, str) else f"{value:g}"
+
+
 class Cli:
     def __init__(self, binary):
         self.binary = str(binary)
@@ -19,8 +23,9 @@ class Cli:
         return "real" if n_v == 0 else str(n_v)
 
     def command(self, verb, aircraft, speed_kt, n_v, altitude_ft, *extra):
-        return [verb, "--aircraft", aircraft, "--speed", f"{speed_kt:g}", "--altitude",
-                f"{altitude_ft:g}", "--blades", self.blades(n_v), *extra]
+        """Arguments of one call; a string argument is a placeholder shown in the report."""
+        return [verb, "--aircraft", aircraft, "--speed", number(speed_kt), "--altitude",
+                number(altitude_ft), "--blades", self.blades(n_v), *extra]
 
     def trim(self, aircraft, speed_kt, n_v, altitude_ft):
         return self._json(self.command("trim", aircraft, speed_kt, n_v, altitude_ft))

@@ -8,6 +8,8 @@
 //!   and runs the pytest suite `tests/fmu` against the packaged FMU.
 //! - `fmu`: build the release cdylib and write `target/fmu/Rotorcraft.fmu`.
 //! - `bench`: the criterion benchmark `benches/model.rs`; further arguments go to criterion.
+//! - `paper`: the virtual-blades study (`xtask/paper/study.py`): packs the FMU, builds the CLI
+//!   and writes `target/paper/report.md` with its figures.
 //! - `bench-fmu`: a 60 s co-simulation at a 0.01 s communication step through fmpy against the
 //!   same run through the Rust API, N_V = 0, 5, 10, 15: real-time factors and FMI overhead.
 //!
@@ -22,6 +24,7 @@ use std::process::{Command, ExitCode, Stdio};
 
 mod bench_fmu;
 mod fmu;
+mod paper;
 mod python;
 
 const USAGE: &str = "\
@@ -31,6 +34,8 @@ commands:
   test              run every test: doctests, the FMU and its pytest suite, then nextest
                     (or cargo test)
   fmu               build the release library and write target/fmu/Rotorcraft.fmu
+  paper             build the FMU and the CLI, run the virtual-blades study and write
+                    target/paper/report.md with its figures
   bench [ARGS...]   run the criterion benchmark benches/model.rs (ARGS go to criterion)
   bench-fmu         time a 60 s co-simulation through fmpy against the Rust API (N_V = 0, 5,
                     10, 15): real-time factors and FMI overhead per step
@@ -73,6 +78,7 @@ fn main() -> ExitCode {
         }
         Some("bench") => bench(&ctx),
         Some("fmu") => build_fmu(&ctx),
+        Some("paper") => paper::run_study(&ctx),
         Some("bench-fmu") => bench_fmu::run(&ctx),
         Some("help" | "-h" | "--help") => {
             println!("{USAGE}");
@@ -177,8 +183,8 @@ fn build_fmu(ctx: &Ctx) -> Result<(), String> {
     fmu::package(ctx).map(|_| ())
 }
 
-/// The pytest suite `tests/fmu` against `target/fmu/Rotorcraft.fmu` (packed by the step
-/// before), in the venv.
+/// The pytest suites `tests/fmu` (against `target/fmu/Rotorcraft.fmu` (packed by the step
+/// before) and `xtask/paper` (the study's signal arithmetic), in the venv.
 fn test_fmu(ctx: &Ctx) -> Result<(), String> {
     let python = python::ensure_venv(ctx)?.into_os_string();
     let fmu = ctx.root.join("target").join("fmu").join("Rotorcraft.fmu");
@@ -191,7 +197,15 @@ fn test_fmu(ctx: &Ctx) -> Result<(), String> {
     run_env(
         ctx,
         &python,
-        &["-m", "pytest", "tests/fmu", "-q", "-p", "no:cacheprovider"],
+        &[
+            "-m",
+            "pytest",
+            "tests/fmu",
+            "xtask/paper",
+            "-q",
+            "-p",
+            "no:cacheprovider",
+        ],
         &[("ROTORCRAFT_FMU", &fmu.into_os_string())],
     )
 }

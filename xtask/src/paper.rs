@@ -1,0 +1,39 @@
+//! `cargo xtask paper`: the virtual-blades study report (issue 5).
+//!
+//! Packs the FMU, builds the release CLI, makes the Python environment and runs
+//! `xtask/paper/study.py`, which writes `target/paper/report.md` and its PNG figures.
+
+use crate::{fmu, python, run, Ctx};
+
+/// Where the report goes, relative to the workspace root.
+pub const REPORT_DIR: &str = "target/paper";
+
+pub fn run_study(ctx: &Ctx) -> Result<(), String> {
+    let fmu = fmu::package(ctx)?;
+    run(
+        ctx,
+        &ctx.cargo,
+        &["build", "--release", "--bin", "rotorcraft"],
+    )?;
+    let cli = ctx.root.join("target").join("release").join("rotorcraft");
+    let python = python::ensure_venv(ctx)?.into_os_string();
+    let out = ctx.root.join(REPORT_DIR);
+    let (fmu, cli, out) = (
+        fmu.display().to_string(),
+        cli.display().to_string(),
+        out.display().to_string(),
+    );
+    run(
+        ctx,
+        &python,
+        &[
+            "xtask/paper/study.py",
+            "--fmu",
+            &fmu,
+            "--cli",
+            &cli,
+            "--out",
+            &out,
+        ],
+    )
+}
