@@ -383,3 +383,57 @@ fn virtual_blade_linear_model_predicts_its_own_doublet_response() {
         }
     }
 }
+
+/// The body modes carry the classic names once each, read off the decoupled longitudinal and
+/// lateral blocks: in forward flight a phugoid pair, a Dutch-roll pair, a roll subsidence, a
+/// heave subsidence and a spiral; in hover the phugoid and the lateral hover oscillation. The
+/// Bo105 hover phugoid is unstable (its well-known hover oscillation). At 120 kt the Bo105's
+/// phugoid splits into two real roots in the decoupled model, and one of them joins its spiral
+/// into the coupled oscillation: there is no separate spiral to name there, so the spiral and
+/// heave counts are checked at 60 kt.
+#[test]
+fn body_modes_carry_the_classic_names_once_each() {
+    use rotorcraft::analysis::condition::{FlightCondition, KNOT};
+    use rotorcraft::analysis::trim::{trim, TrimOptions};
+    for (aircraft, n_v) in [("aw09", 10), ("bo105", 8)] {
+        let model = Model::load(aircraft, n_v).unwrap();
+        for kt in [0.0, 60.0, 120.0] {
+            let r = trim(
+                &model,
+                &FlightCondition::level(kt * KNOT, 0.0),
+                &TrimOptions::default(),
+            )
+            .unwrap();
+            let lin = linearize(&model, &r.point.state, &r.point.controls, Classical).unwrap();
+            let modes = lin.reduce_rigid_body().unwrap().modes();
+            let count = |name: &str| modes.iter().filter(|m| m.label == name).count();
+            let names: Vec<&str> = modes.iter().map(|m| m.label.as_str()).collect();
+            assert_eq!(count("phugoid"), 2, "{aircraft} {kt} kt: {names:?}");
+            assert_eq!(count("roll subsidence"), 1, "{aircraft} {kt} kt: {names:?}");
+            if kt > 0.0 {
+                assert_eq!(count("Dutch roll"), 2, "{aircraft} {kt} kt: {names:?}");
+                if kt == 60.0 {
+                    assert_eq!(count("spiral"), 1, "{aircraft} {kt} kt: {names:?}");
+                }
+                assert_eq!(
+                    count("heave subsidence"),
+                    1,
+                    "{aircraft} {kt} kt: {names:?}"
+                );
+            } else {
+                assert_eq!(
+                    count("lateral hover oscillation"),
+                    2,
+                    "{aircraft} hover: {names:?}"
+                );
+            }
+            if aircraft == "bo105" && kt == 0.0 {
+                let phugoid = modes.iter().find(|m| m.label == "phugoid").unwrap();
+                assert!(
+                    phugoid.re > 0.0 && phugoid.period.unwrap() > 8.0,
+                    "{phugoid:?}"
+                );
+            }
+        }
+    }
+}

@@ -229,7 +229,12 @@ fn airspeed(lin: &LinearModel) -> f64 {
 }
 
 /// The label of a mode from its eigenvalue and participation (rules in the module docs).
-fn label(lin: &LinearModel, lambda: Complex<f64>, groups: &[(String, f64)]) -> String {
+fn label(
+    lin: &LinearModel,
+    lambda: Complex<f64>,
+    groups: &[(String, f64)],
+    forward_flight: bool,
+) -> String {
     let Some((top, _)) = groups.first() else {
         return "unknown".to_string();
     };
@@ -262,7 +267,6 @@ fn label(lin: &LinearModel, lambda: Complex<f64>, groups: &[(String, f64)]) -> S
     let w = |g: &str| weight(groups, g);
     let lon = w("u").max(w("w")).max(w("pitch"));
     let lat = w("v").max(w("roll")).max(w("yaw"));
-    let forward_flight = airspeed(lin) >= 10.0;
     let s = if lon >= lat {
         if osc {
             if wn < 1.0 && w("u") >= w("w").max(w("pitch")) {
@@ -297,8 +301,133 @@ fn label(lin: &LinearModel, lambda: Complex<f64>, groups: &[(String, f64)]) -> S
     s.to_string()
 }
 
+/// The two axes of the decoupled rigid-body model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Axis {
+    Longitudinal,
+    Lateral,
+}
+
+/// The eigenvalues of the quasi-static rigid-body model of `lin`, each with the axis and the
+/// label of the decoupled mode it continues; `None` if `lin` has no rigid-body states to reduce
+/// to (e.g. it is itself such a block).
+///
+/// The decoupled modes are those of the longitudinal [u w q theta] and lateral [v p phi r]
+/// blocks alone. The coupling is then switched on gradually, A(e) = A_blocks + e A_coupling for
+/// e = 0 .. 1 in small steps, and each eigenvalue is followed to the nearest one of the next
+/// step: the coupled mode is named after the decoupled mode it grows out of.
+fn decoupled_body_modes(
+    lin: &LinearModel,
+    forward_flight: bool,
+) -> Option<Vec<(Complex<f64>, Axis, String)>> {
+    const STEPS: usize = 50;
+    let reduced = lin.reduce_rigid_body().ok()?;
+    let mut tracked: Vec<(Complex<f64>, Axis, String)> = Vec::new();
+    for (axis, block) in [
+        (Axis::Longitudinal, [0, 1, 2, 3]),
+        (Axis::Lateral, [4, 5, 6, 7]),
+    ] {
+        let sub = reduced.subsystem(&block).ok()?;
+        for m in modes_in(&sub, forward_flight) {
+            tracked.push((Complex::new(m.re, m.im), axis, m.label));
+        }
+    }
+    let mut blocks = reduced.a.clone();
+    for i in 0..8 {
+        for j in 0..8 {
+            if (i < 4) != (j < 4) {
+                blocks[(i, j)] = 0.0;
+            }
+        }
+    }
+    let coupling = &reduced.a - &blocks;
+    for k in 1..=STEPS {
+        let a = &blocks + &coupling * (k as f64 / STEPS as f64);
+        let next: Vec<Complex<f64>> = a.complex_eigenvalues().iter().copied().collect();
+        if next.len() != tracked.len() {
+            return None;
+        }
+        let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+        for (i, t) in tracked.iter().enumerate() {
+            for (j, l) in next.iter().enumerate() {
+                pairs.push(((t.0 - l).norm(), i, j));
+            }
+        }
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (mut old_done, mut new_done) = (vec![false; next.len()], vec![false; next.len()]);
+        let mut moved = tracked.clone();
+        for (_, i, j) in pairs {
+            if !old_done[i] && !new_done[j] {
+                old_done[i] = true;
+                new_done[j] = true;
+                moved[i].0 = next[j];
+            }
+        }
+        tracked = moved;
+    }
+    Some(tracked.into_iter().filter(|t| t.0.im >= 0.0).collect())
+}
+
+/// Name each body-dominated mode after the decoupled mode it continues: the nearest eigenvalue
+/// of the tracked rigid-body model ([`decoupled_body_modes`]), each used once, closest pairs
+/// first, gives the axis and the decoupled name; an oscillatory mode is then
+/// the phugoid (below 1 rad/s) or short period, or the Dutch roll (lateral hover oscillation
+/// below 10 m/s); a real one takes the decoupled root's name. This is how helicopter modes are
+/// named, and it avoids reading a name off the strongly cross-coupled eigenvector of a
+/// single-rotor helicopter (whose phugoid carries large yaw and roll).
+fn name_body_modes_by_decoupling(lin: &LinearModel, modes: &mut [Mode], forward_flight: bool) {
+    let Some(decoupled) = decoupled_body_modes(lin, forward_flight) else {
+        return;
+    };
+    let body: Vec<usize> = (0..modes.len())
+        .filter(|&i| modes[i].im >= 0.0)
+        .filter(|&i| {
+            modes[i]
+                .participation
+                .first()
+                .is_some_and(|(g, _)| BODY_GROUPS.contains(&g.as_str()))
+        })
+        .collect();
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+    for &i in &body {
+        let l = Complex::new(modes[i].re, modes[i].im);
+        for (j, (d, _, _)) in decoupled.iter().enumerate() {
+            pairs.push(((l - d).norm(), i, j));
+        }
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (mut mode_done, mut decoupled_done) = (Vec::new(), Vec::new());
+    for (_, i, j) in pairs {
+        if mode_done.contains(&i) || decoupled_done.contains(&j) {
+            continue;
+        }
+        mode_done.push(i);
+        decoupled_done.push(j);
+        let (_, axis, ref decoupled_name) = decoupled[j];
+        let name = match (axis, modes[i].is_oscillatory()) {
+            (Axis::Longitudinal, true) if modes[i].natural_frequency < 1.0 => "phugoid".to_string(),
+            (Axis::Longitudinal, true) => "short period".to_string(),
+            (Axis::Lateral, true) if forward_flight => "Dutch roll".to_string(),
+            (Axis::Lateral, true) => "lateral hover oscillation".to_string(),
+            (_, false) => decoupled_name.clone(),
+        };
+        let (re, im) = (modes[i].re, modes[i].im);
+        for m in modes.iter_mut().filter(|m| m.re == re && m.im.abs() == im) {
+            m.label = name.clone();
+        }
+    }
+}
+
 /// The modes of `lin`, ordered by natural frequency (then by imaginary part, positive first).
+/// Rotor and inflow modes are named from their eigenvectors; body modes after the decoupled
+/// longitudinal and lateral modes of the quasi-static rigid-body model they continue (when `lin`
+/// has the rigid-body states), else from their eigenvectors. Forward flight (Dutch roll and
+/// spiral rather than hover names) means an airspeed of at least 10 m/s.
 pub fn modes(lin: &LinearModel) -> Vec<Mode> {
+    modes_in(lin, airspeed(lin) >= 10.0)
+}
+
+fn modes_in(lin: &LinearModel, forward_flight: bool) -> Vec<Mode> {
     let mut eig: Vec<Complex<f64>> = lin.a.complex_eigenvalues().iter().copied().collect();
     eig.sort_by(|a, b| a.norm().total_cmp(&b.norm()).then(b.im.total_cmp(&a.im)));
     // Eigenvalues equal to round-off form a cluster that shares one eigenspace; a conjugate
@@ -326,7 +455,8 @@ pub fn modes(lin: &LinearModel) -> Vec<Mode> {
             vectors[j] = Some(v);
         }
     }
-    eig.into_iter()
+    let mut all: Vec<Mode> = eig
+        .into_iter()
         .zip(vectors)
         .map(|(l, v)| {
             let v = v.expect("every eigenvalue has a vector");
@@ -341,11 +471,13 @@ pub fn modes(lin: &LinearModel) -> Vec<Mode> {
                 period: osc.then(|| 2.0 * std::f64::consts::PI / l.im.abs()),
                 time_to_half: (l.re < 0.0).then(|| std::f64::consts::LN_2 / -l.re),
                 time_to_double: (l.re > 0.0).then(|| std::f64::consts::LN_2 / l.re),
-                label: label(lin, Complex::new(l.re, l.im.abs()), &groups),
+                label: label(lin, Complex::new(l.re, l.im.abs()), &groups, forward_flight),
                 participation: groups,
             }
         })
-        .collect()
+        .collect();
+    name_body_modes_by_decoupling(lin, &mut all, forward_flight);
+    all
 }
 
 #[cfg(test)]
