@@ -5,6 +5,10 @@
 //! fmi2Fatal and a log message, never an unwind into C); a null instance is fmi2Error, and so
 //! is a null array with nvr > 0 (with a log message). No function keeps global state, so
 //! instances are independent, also on different threads.
+//!
+//! FMU states belong to the instance that made them (fmi2GetFMUstate, fmi2DeSerializeFMUstate):
+//! only it overwrites or frees them, and fmi2FreeInstance frees those still held, so no state
+//! outlives its instance. Another instance of this FMU may restore or serialize them.
 
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
@@ -57,6 +61,23 @@ struct Component {
     instance: Instance,
     /// The strings handed out by the last fmi2GetString (valid until the next call).
     strings: Vec<CString>,
+    /// The FMU states this instance made and has not freed; freed with it.
+    states: Vec<*mut StateBox>,
+}
+
+impl Component {
+    fn owns(&self, state: Fmi2FMUstate) -> Option<usize> {
+        self.states.iter().position(|s| *s as Fmi2FMUstate == state)
+    }
+}
+
+impl Drop for Component {
+    fn drop(&mut self) {
+        for s in self.states.drain(..) {
+            // SAFETY: made by Box::into_raw in `store_snapshot`, not freed (it is still listed).
+            drop(unsafe { Box::from_raw(s) });
+        }
+    }
 }
 
 /// What an `fmi2FMUstate` points to; the tag catches a pointer that is not one of ours.
@@ -270,6 +291,7 @@ unsafe fn instantiate(
     let component = Box::new(Component {
         instance: Instance::new(&name, resources, logger),
         strings: Vec::new(),
+        states: Vec::new(),
     });
     Box::into_raw(component) as Fmi2Component
 }
@@ -539,8 +561,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     }
 }
 
-/// Put the snapshot made by `make` into `*fmu_state`: overwrite the state it points to, or a
-/// new one if it is NULL (`fmu_state` itself NULL is an error).
+/// Put the snapshot made by `make` into `*fmu_state`: overwrite the state it points to (one of
+/// this instance's), or a new one if it is NULL (`fmu_state` itself NULL is an error).
 unsafe fn store_snapshot(
     comp: &mut Component,
     f: Function,
@@ -552,27 +574,30 @@ unsafe fn store_snapshot(
     }
     // SAFETY: non-null, points to an fmi2FMUstate (FMI contract).
     let existing = unsafe { *fmu_state };
-    if !existing.is_null() {
-        if let Err(e) = unsafe { state_box(existing) } {
-            return reject(comp, f, &e);
-        }
+    if !existing.is_null() && comp.owns(existing).is_none() {
+        return reject(comp, f, NOT_OWN);
     }
     let (s, snapshot) = make(&mut comp.instance);
     if let Some(snapshot) = snapshot {
         if existing.is_null() {
-            let b = Box::new(StateBox {
+            let b = Box::into_raw(Box::new(StateBox {
                 tag: STATE_TAG,
                 snapshot,
-            });
-            unsafe { *fmu_state = Box::into_raw(b) as Fmi2FMUstate };
+            }));
+            comp.states.push(b);
+            unsafe { *fmu_state = b as Fmi2FMUstate };
         } else {
-            unsafe { state_box(existing) }
-                .expect("checked above")
-                .snapshot = snapshot;
+            // SAFETY: one of this instance's live states (checked above).
+            unsafe { (*(existing as *mut StateBox)).snapshot = snapshot };
         }
     }
     s
 }
+
+/// Why an FMU state cannot be overwritten or freed by this instance.
+const NOT_OWN: &str = "FMUstate was not made by this instance (fmi2GetFMUstate or \
+                       fmi2DeSerializeFMUstate of this instance): it can only be overwritten \
+                       or freed by the instance that made it";
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, fmu_state: Fmi2FMUstate) -> Fmi2Status {
@@ -592,12 +617,16 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ) -> Fmi2Status {
     unsafe {
         with_instance(c, Function::FreeFMUstate, |comp| {
+            let states = &mut comp.states;
             comp.instance.state_function(Function::FreeFMUstate, || {
                 if fmu_state.is_null() || (*fmu_state).is_null() {
                     return Ok(());
                 }
-                state_box(*fmu_state)?;
-                drop(Box::from_raw(*fmu_state as *mut StateBox));
+                let at = states
+                    .iter()
+                    .position(|s| *s as Fmi2FMUstate == *fmu_state)
+                    .ok_or(NOT_OWN)?;
+                drop(Box::from_raw(states.swap_remove(at)));
                 *fmu_state = ptr::null_mut();
                 Ok(())
             })

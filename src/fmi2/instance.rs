@@ -366,7 +366,19 @@ impl Instance {
         Ok(match var {
             Variable::Parameter(p) => self.params.get(p),
             Variable::Input(i) => Value::Real(self.inputs[i.index()]),
-            Variable::Output(o) => Value::Real(self.output(o)?),
+            Variable::Output(o) => {
+                // Never a silent NaN: an output the model cannot give a finite value for (an
+                // input far outside the model's range, say) is an error naming it.
+                let v = self.output(o)?;
+                if !v.is_finite() {
+                    return Err(Failure::error(format!(
+                        "output `{}` is not finite ({v}) at the current state and inputs {:?}",
+                        o.name(),
+                        self.inputs
+                    )));
+                }
+                Value::Real(v)
+            }
             Variable::Trim(TrimOutput::Converged) => Value::Boolean(self.trim_summary()?.0),
             Variable::Trim(TrimOutput::Residual) => Value::Real(self.trim_summary()?.1),
         })
@@ -448,8 +460,14 @@ impl Instance {
     ) -> Status {
         self.call(function, |s| {
             check_lengths(vrs.len(), values.len())?;
+            // All or nothing: a rejected value undoes the ones before it in the same call.
+            let before = (s.params.clone(), s.inputs);
             for (vr, v) in vrs.iter().zip(values) {
-                s.set_value(*vr, convert(v.clone()))?;
+                if let Err(e) = s.set_value(*vr, convert(v.clone())) {
+                    (s.params, s.inputs) = before;
+                    s.outputs = None;
+                    return Err(e);
+                }
             }
             Ok(Status::Ok)
         })

@@ -2,10 +2,13 @@
 //!
 //! The bytes hold no pointer: magic `RCFMUSTA`, format version (u32), total length (u64), the
 //! model GUID, then the fields of [`Snapshot`], little endian, strings and vectors
-//! length-prefixed (u32); the parameters in [`Parameter::ALL`] order, each by its type.
-//! [`from_bytes`] checks length, magic, version, GUID, that every number is finite and every
-//! parameter valid (the checks of fmi2SetXXX); the consistency of the aircraft with the state length is checked when the
-//! state is set (that needs the model).
+//! length-prefixed (u32); the parameters in [`Parameter::ALL`] order, each by its type; last
+//! the CRC-32 (IEEE) of all the bytes before it (u32). [`from_bytes`] checks magic, version,
+//! length, checksum, GUID, that every number is finite and every parameter valid (the checks of
+//! fmi2SetXXX); the consistency of the aircraft with the state length is checked when the state
+//! is set (that needs the model). The checksum catches every damage of up to 32 consecutive bits
+//! (any single-bit flip among them); the field checks behind it catch what a forged checksum
+//! would let through.
 
 use super::names::Parameter;
 use super::parameters::{Parameters, Value};
@@ -13,8 +16,13 @@ use super::state_machine::State;
 use super::variables::{VariableType, GUID};
 
 const MAGIC: &[u8; 8] = b"RCFMUSTA";
-/// Format version; bump it when the layout changes.
-pub const FORMAT_VERSION: u32 = 1;
+/// Format version; bump it when the layout changes (2: the CRC-32 trailer).
+pub const FORMAT_VERSION: u32 = 2;
+
+/// Bytes of the header before the GUID: magic, version, length.
+const HEADER: usize = 8 + 4 + 8;
+/// Bytes of the checksum trailer.
+const CHECKSUM: usize = 4;
 
 /// The running part of a state: after initialization.
 #[derive(Debug, Clone, PartialEq)]
@@ -97,8 +105,10 @@ pub fn to_bytes(s: &Snapshot) -> Vec<u8> {
             w.f64s(&r.x);
         }
     }
-    let len = w.0.len() as u64;
-    w.0[12..20].copy_from_slice(&len.to_le_bytes());
+    let len = (w.0.len() + CHECKSUM) as u64;
+    w.0[12..HEADER].copy_from_slice(&len.to_le_bytes());
+    let crc = crc32fast::hash(&w.0);
+    w.u32(crc);
     w.0
 }
 
@@ -164,12 +174,21 @@ pub fn from_bytes(bytes: &[u8]) -> Result<Snapshot, String> {
         ));
     }
     let len = u64::from_le_bytes(r.array("the length")?);
-    if len != bytes.len() as u64 {
+    if len != bytes.len() as u64 || bytes.len() < HEADER + CHECKSUM {
         return Err(format!(
             "serialized state has {} bytes, its header says {len}",
             bytes.len()
         ));
     }
+    let (body, trailer) = bytes.split_at(bytes.len() - CHECKSUM);
+    let stored = u32::from_le_bytes(trailer.try_into().expect("4 bytes"));
+    let computed = crc32fast::hash(body);
+    if stored != computed {
+        return Err(format!(
+            "serialized state is damaged: checksum {stored:#010x}, its bytes give {computed:#010x}"
+        ));
+    }
+    let mut r = Reader { b: body, at: r.at };
     let guid = r.string("the GUID")?;
     if guid != GUID {
         return Err(format!(
@@ -208,7 +227,7 @@ pub fn from_bytes(bytes: &[u8]) -> Result<Snapshot, String> {
             *v = r.f64("a trim control")?;
         }
         let n = r.u32("the state length")? as usize;
-        let mut x = Vec::with_capacity(n.min(bytes.len() / 8));
+        let mut x = Vec::with_capacity(n.min(body.len() / 8));
         for i in 0..n {
             x.push(r.f64(&format!("state entry {i}"))?);
         }
@@ -220,10 +239,10 @@ pub fn from_bytes(bytes: &[u8]) -> Result<Snapshot, String> {
     } else {
         None
     };
-    if r.at != bytes.len() {
+    if r.at != body.len() {
         return Err(format!(
             "serialized state has {} bytes after its end",
-            bytes.len() - r.at
+            body.len() - r.at
         ));
     }
     Ok(Snapshot {
@@ -271,6 +290,28 @@ mod tests {
         assert_eq!(from_bytes(&to_bytes(&before_init)).unwrap(), before_init);
     }
 
+    /// `b` with its checksum made to match again (a forged state).
+    fn resealed(mut b: Vec<u8>) -> Vec<u8> {
+        let n = b.len() - CHECKSUM;
+        let crc = crc32fast::hash(&b[..n]);
+        b[n..].copy_from_slice(&crc.to_le_bytes());
+        b
+    }
+
+    #[test]
+    fn every_single_bit_flip_is_caught_by_the_checksum() {
+        let good = to_bytes(&sample());
+        for i in 0..good.len() * 8 {
+            let mut b = good.clone();
+            b[i / 8] ^= 1 << (i % 8);
+            assert!(from_bytes(&b).is_err(), "bit {i} flipped and accepted");
+        }
+        let mut b = good.clone();
+        b[40] ^= 0x10;
+        let e = from_bytes(&b).unwrap_err();
+        assert!(e.contains("damaged: checksum"), "{e}");
+    }
+
     #[test]
     fn damaged_bytes_are_rejected_with_the_reason() {
         let good = to_bytes(&sample());
@@ -286,10 +327,12 @@ mod tests {
         let mut b = good.clone();
         let g = 24; // first GUID byte: magic 8, version 4, length 8, GUID length 4
         b[g] = if b[g] == b'0' { b'1' } else { b'0' };
-        assert!(err(&b).contains("GUID"));
+        assert!(err(&b).contains("checksum"));
+        assert!(err(&resealed(b)).contains("GUID"));
         let mut b = good.clone();
-        let last = b.len() - 8;
-        b[last..].copy_from_slice(&f64::NAN.to_le_bytes());
+        let last = b.len() - CHECKSUM - 8;
+        b[last..last + 8].copy_from_slice(&f64::NAN.to_le_bytes());
+        let b = resealed(b);
         assert!(
             err(&b).contains("state entry 35 is not finite"),
             "{}",
@@ -298,6 +341,18 @@ mod tests {
         let mut b = good.clone();
         b.push(0);
         assert!(err(&b).contains("bytes"));
+        // The header's length itself damaged: the length check, not an out-of-range read.
+        let mut b = good.clone();
+        b[12..20].copy_from_slice(&u64::MAX.to_le_bytes());
+        assert!(err(&b).contains("header says"));
+        // A state of format 1 (no checksum) names both versions.
+        let mut b = good.clone();
+        b[8..12].copy_from_slice(&1u32.to_le_bytes());
+        assert!(
+            err(&b).contains("version 1, this FMU reads version 2"),
+            "{}",
+            err(&b)
+        );
         // A parameter out of range is caught by the checks of fmi2SetXXX.
         let mut bad = sample();
         bad.params.step_size_internal = 0.0;

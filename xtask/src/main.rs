@@ -6,7 +6,12 @@
 //!   Before the main suite it packs the FMU (`fmu`), makes the Python environment
 //!   `target/venv` from the pinned `tests/fmu/requirements.txt` (reused while it is unchanged)
 //!   and runs the pytest suite `tests/fmu` against the packaged FMU.
+//!   After packing it unpacks the FMU to `target/fmu/unpacked` (the importer tests of
+//!   `tests/fmu_robustness.rs` load it from there) and runs valgrind memcheck over the C driver
+//!   `tests/valgrind/driver.c` (`valgrind`).
 //! - `fmu`: build the release cdylib and write `target/fmu/Rotorcraft.fmu`.
+//! - `fmu-unpack`: `fmu`, then unpack it to `target/fmu/unpacked`.
+//! - `valgrind`: `fmu-unpack`, then the memcheck runs (1,000 cycles, a 60 s run).
 //! - `bench`: the criterion benchmark `benches/model.rs`; further arguments go to criterion.
 //! - `paper`: the virtual-blades study (`xtask/paper/study.py`): packs the FMU, builds the CLI
 //!   and writes `target/paper/report.md` with its figures.
@@ -26,6 +31,7 @@ mod bench_fmu;
 mod fmu;
 mod paper;
 mod python;
+mod robust;
 
 const USAGE: &str = "\
 usage: cargo xtask <command>
@@ -34,6 +40,9 @@ commands:
   test              run every test: doctests, the FMU and its pytest suite, then nextest
                     (or cargo test)
   fmu               build the release library and write target/fmu/Rotorcraft.fmu
+  fmu-unpack        fmu, then unpack it to target/fmu/unpacked (for tests/fmu_robustness.rs)
+  valgrind          fmu-unpack, then valgrind memcheck over tests/valgrind/driver.c: 1,000
+                    instantiate/trim/step/free cycles and a 60 s run
   paper             build the FMU and the CLI, run the virtual-blades study and write
                     target/paper/report.md with its figures
   bench [ARGS...]   run the criterion benchmark benches/model.rs (ARGS go to criterion)
@@ -50,6 +59,8 @@ type Step = (&'static str, fn(&Ctx) -> Result<(), String>);
 const TEST_STEPS: &[Step] = &[
     ("doctests", test_doc),
     ("FMU package", build_fmu),
+    ("FMU unpack", robust::unpack),
+    ("FMU valgrind memcheck", robust::valgrind),
     ("FMU pytest suite", test_fmu),
     ("workspace tests", test_workspace),
 ];
@@ -78,6 +89,8 @@ fn main() -> ExitCode {
         }
         Some("bench") => bench(&ctx),
         Some("fmu") => build_fmu(&ctx),
+        Some("fmu-unpack") => run_steps(&ctx, &TEST_STEPS[1..3]),
+        Some("valgrind") => run_steps(&ctx, &TEST_STEPS[1..4]),
         Some("paper") => paper::run_study(&ctx),
         Some("bench-fmu") => bench_fmu::run(&ctx),
         Some("help" | "-h" | "--help") => {
@@ -273,5 +286,11 @@ mod tests {
     fn test_steps_end_with_the_main_suite() {
         assert_eq!(TEST_STEPS.first().map(|s| s.0), Some("doctests"));
         assert_eq!(TEST_STEPS.last().map(|s| s.0), Some("workspace tests"));
+        // `fmu-unpack` and `valgrind` run these slices.
+        let names: Vec<&str> = TEST_STEPS.iter().map(|s| s.0).collect();
+        assert_eq!(
+            names[1..4],
+            ["FMU package", "FMU unpack", "FMU valgrind memcheck"]
+        );
     }
 }

@@ -332,3 +332,52 @@ fn instances_on_two_threads_are_independent() {
         "the two runs differ, so mixing them would show"
     );
 }
+
+/// Issue 6: FMU states belong to their instance. fmi2FreeInstance frees the states still held
+/// (they leaked before), and a state of another instance may be restored but not freed or
+/// overwritten there.
+#[test]
+#[cfg(all(
+    target_os = "linux",
+    any(target_arch = "x86_64", target_arch = "aarch64")
+))]
+fn fmu_states_belong_to_their_instance() {
+    let (ma, mb) = (Messages::default(), Messages::default());
+    let (a, b) = (
+        instantiate_with(&ma, &guid(), 1),
+        instantiate_with(&mb, &guid(), 1),
+    );
+    unsafe {
+        let mut s: Fmi2FMUstate = ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(a, &mut s), OK);
+        let comp = &*(a as *const Component);
+        assert_eq!(comp.states.len(), 1, "held by a");
+        assert_eq!(fmi2SetFMUstate(b, s), OK, "b may restore a's state");
+        let mut t = s;
+        assert_eq!(fmi2FreeFMUstate(b, &mut t), ERROR);
+        assert!(
+            last(&mb).contains("not made by this instance"),
+            "{}",
+            last(&mb)
+        );
+        assert_eq!(t, s, "a refused free leaves the pointer");
+        assert_eq!(fmi2GetFMUstate(b, &mut t), ERROR, "nor overwrite it");
+        let mut fake = [0u64; 8];
+        let mut f = fake.as_mut_ptr() as Fmi2FMUstate;
+        assert_eq!(fmi2FreeFMUstate(a, &mut f), ERROR);
+        assert_eq!(fmi2SetFMUstate(a, f), ERROR);
+        assert!(
+            last(&ma).contains("not created by this FMU"),
+            "{}",
+            last(&ma)
+        );
+        let mut second: Fmi2FMUstate = ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(a, &mut second), OK);
+        assert_eq!(fmi2FreeFMUstate(a, &mut second), OK);
+        assert!(second.is_null());
+        assert_eq!(comp.states.len(), 1);
+        // `s` is still held: fmi2FreeInstance frees it (valgrind checks there is no leak).
+        fmi2FreeInstance(a);
+        fmi2FreeInstance(b);
+    }
+}

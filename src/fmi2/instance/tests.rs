@@ -529,3 +529,45 @@ fn a_trim_that_does_not_converge_names_the_equations_in_error_and_trim_logs() {
         "{trim:?}"
     );
 }
+
+/// Issue 6: a call that sets several values and rejects one of them sets none (it was applying
+/// the values before the rejected one).
+#[test]
+fn a_rejected_set_call_sets_nothing() {
+    let (mut i, log) = instance();
+    assert_eq!(
+        i.set_real(&[VR_V_TRIM, VR_H_TRIM], &[40.0, f64::NAN]),
+        Status::Error
+    );
+    assert!(last_error(&log).contains("h_trim"), "{}", last_error(&log));
+    assert_eq!(i.params, Parameters::default(), "V_trim was not set");
+    let (mut i, _) = running(|_| {});
+    assert_eq!(
+        i.set_real(&[VR_D_THETA0, VR_D_THETA1S], &[0.01, f64::INFINITY]),
+        Status::Error
+    );
+    assert_eq!(real(&mut i, VR_D_THETA0), 0.0, "d_theta0 was not set");
+    assert_eq!(i.set_integer(&[VR_N_V, VR_N_V], &[8, 2]), Status::Error);
+    let mut n = [0];
+    assert_eq!(i.get_integer(&[VR_N_V], &mut n), Status::Ok);
+    assert_eq!(n[0], 10, "N_V was not set");
+}
+
+/// Issue 6: an input far outside the model's range (accepted: it is finite) gave fmi2OK with
+/// `power` = inf from fmi2GetReal. Now a non-finite output is fmi2Error naming it, the others
+/// stay readable, and the instance recovers when the input is set back.
+#[test]
+fn a_non_finite_output_is_an_error_not_a_silent_value() {
+    let (mut i, log) = running(|_| {});
+    assert_eq!(i.set_real(&[VR_D_THETA0TR], &[1e300]), Status::Ok);
+    let mut v = [0.0];
+    assert_eq!(i.get_real(&[VR_POWER], &mut v), Status::Error);
+    let e = last_error(&log);
+    assert!(e.contains("output `power` is not finite"), "{e}");
+    assert!(
+        real(&mut i, VR_U).is_finite(),
+        "a state output is still readable"
+    );
+    assert_eq!(i.set_real(&[VR_D_THETA0TR], &[0.0]), Status::Ok);
+    assert!(real(&mut i, VR_POWER).is_finite());
+}
