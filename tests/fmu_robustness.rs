@@ -91,14 +91,6 @@ impl TypeKey {
             Type::String => TypeKey::String,
         }
     }
-    fn ty(self) -> Type {
-        match self {
-            TypeKey::Real => Type::Real,
-            TypeKey::Integer => Type::Integer,
-            TypeKey::Boolean => Type::Boolean,
-            TypeKey::String => Type::String,
-        }
-    }
 }
 
 impl F {
@@ -376,6 +368,7 @@ struct Tally {
     by_function: BTreeMap<String, [usize; 6]>,
     illegal: usize,
     instantiations: usize,
+    refused_instantiations: usize,
     steps_ok: usize,
     values_checked: usize,
 }
@@ -672,6 +665,7 @@ impl<'a> Fuzz<'a> {
                 unsafe { (api.FreeInstance)(c) };
                 self.fail(&format!("fmi2Instantiate({desc}) returned an instance"));
             }
+            self.tally.refused_instantiations += 1;
             let explained = messages
                 .iter()
                 .any(|m| m.status == ERROR && m.text.contains("fmi2Instantiate"));
@@ -1052,19 +1046,20 @@ impl<'a> Fuzz<'a> {
                         .collect();
                     (api.SetReal)(c, vr_ptr, n, v.as_ptr())
                 }
-                Type::Integer => {
+                Type::Integer | Type::Boolean => {
                     let v: Vec<c_int> = vals
                         .iter()
-                        .map(|v| if let Val::I(x) = v { *x } else { 0 })
+                        .map(|v| match v {
+                            Val::I(x) | Val::B(x) => *x,
+                            _ => 0,
+                        })
                         .collect();
-                    (api.SetInteger)(c, vr_ptr, n, v.as_ptr())
-                }
-                Type::Boolean => {
-                    let v: Vec<c_int> = vals
-                        .iter()
-                        .map(|v| if let Val::B(x) = v { *x } else { 0 })
-                        .collect();
-                    (api.SetBoolean)(c, vr_ptr, n, v.as_ptr())
+                    let set = if kind == Type::Integer {
+                        api.SetInteger
+                    } else {
+                        api.SetBoolean
+                    };
+                    set(c, vr_ptr, n, v.as_ptr())
                 }
                 Type::String => {
                     let owned: Vec<Option<CString>> = vals
@@ -1125,10 +1120,12 @@ impl<'a> Fuzz<'a> {
         let trim_outputs = vars.iter().flatten().any(|v| v.name.starts_with("trim_"));
         let expect: Expect = if !(legal && well_typed) {
             Expect::Exactly(ERROR)
-        } else if o.state == St::Init && (computed || trim_outputs) {
-            Expect::OneOf(&[OK, ERROR]) // the initialization trim runs now and may fail
-        } else if computed && (o.run_blades.is_none() || o.wild_inputs(&self.vars)) {
-            Expect::OneOf(&[OK, ERROR]) // not initialized, or the inputs are out of reach
+        } else if (o.state == St::Init && (computed || trim_outputs))
+            || (computed && (o.run_blades.is_none() || o.wild_inputs(&self.vars)))
+        {
+            // In initialization mode the trim runs now and may fail; later an output needs a
+            // run, and inputs the model cannot follow may make it non-finite: fmi2Error then.
+            Expect::OneOf(&[OK, ERROR])
         } else {
             Expect::Exactly(OK)
         };
@@ -1367,7 +1364,7 @@ impl<'a> Fuzz<'a> {
         let c = self.c(k);
         let api = self.fmu.api;
         let o = self.slots[k].o.clone();
-        match self.rng.below(10) {
+        let (mut p, what) = match self.rng.below(10) {
             0 => {
                 let s = unsafe { (api.GetFMUstate)(c, ptr::null_mut()) };
                 self.check(
@@ -1377,64 +1374,36 @@ impl<'a> Fuzz<'a> {
                     s,
                     Expect::Exactly(ERROR),
                 );
+                return;
             }
             1..=3 if !self.slots[k].states.is_empty() => {
                 let i = self.rng.below(self.slots[k].states.len());
-                let mut p = self.slots[k].states[i].0;
-                let s = unsafe { (api.GetFMUstate)(c, &mut p) };
-                let expect = if legal { OK } else { ERROR };
-                self.check(
-                    k,
-                    f,
-                    "fmi2GetFMUstate(overwrite own)".into(),
-                    s,
-                    Expect::Exactly(expect),
-                );
-                if s == OK {
-                    if p != self.slots[k].states[i].0 {
-                        self.fail("fmi2GetFMUstate moved a state it overwrote");
-                    }
-                    self.slots[k].states[i].1 = o;
-                }
+                (self.slots[k].states[i].0, "own")
             }
-            4 => {
-                let (mut p, _, what) = self.pick_state(1 - k);
-                let own = self.slots[k].states.iter().any(|s| s.0 == p) || p.is_null();
-                let s = unsafe { (api.GetFMUstate)(c, &mut p) };
-                // Overwriting a state of another instance (or a foreign pointer) is refused.
-                let expect = if legal && own { OK } else { ERROR };
-                self.check(
-                    k,
-                    f,
-                    format!("fmi2GetFMUstate(overwrite a state {what})"),
-                    s,
-                    Expect::Exactly(expect),
-                );
-                if s == OK {
-                    if let Some(e) = self.slots[k].states.iter_mut().find(|e| e.0 == p) {
-                        e.1 = o;
-                    } else {
-                        self.slots[k].states.push((p, o));
-                    }
-                }
+            // A state of either instance, NULL or a foreign pointer: only its own are overwritten.
+            4 => (self.pick_state(1 - k).0, "not own"),
+            _ => (ptr::null_mut(), "new"),
+        };
+        let before = p;
+        let own = p.is_null() || self.slots[k].states.iter().any(|s| s.0 == p);
+        let s = unsafe { (api.GetFMUstate)(c, &mut p) };
+        let expect = if legal && own { OK } else { ERROR };
+        self.check(
+            k,
+            f,
+            format!("fmi2GetFMUstate({what}: {before:?})"),
+            s,
+            Expect::Exactly(expect),
+        );
+        if s == OK {
+            if p.is_null() || (!before.is_null() && p != before) {
+                self.fail(&format!(
+                    "fmi2GetFMUstate gave fmi2OK and {p:?} for {before:?}"
+                ));
             }
-            _ => {
-                let mut p: FmuState = ptr::null_mut();
-                let s = unsafe { (api.GetFMUstate)(c, &mut p) };
-                let expect = if legal { OK } else { ERROR };
-                self.check(
-                    k,
-                    f,
-                    "fmi2GetFMUstate(new)".into(),
-                    s,
-                    Expect::Exactly(expect),
-                );
-                if s == OK {
-                    if p.is_null() {
-                        self.fail("fmi2GetFMUstate gave fmi2OK and NULL");
-                    }
-                    self.slots[k].states.push((p, o));
-                }
+            match self.slots[k].states.iter_mut().find(|e| e.0 == p) {
+                Some(e) => e.1 = o,
+                None => self.slots[k].states.push((p, o)),
             }
         }
         // Keep the number of live states bounded.
@@ -1677,6 +1646,7 @@ fn random_call_sequences() {
         total.calls += t.calls;
         total.illegal += t.illegal;
         total.instantiations += t.instantiations;
+        total.refused_instantiations += t.refused_instantiations;
         total.steps_ok += t.steps_ok;
         total.values_checked += t.values_checked;
         for (name, counts) in t.by_function {
@@ -1688,13 +1658,14 @@ fn random_call_sequences() {
     }
     let statuses = |i: usize| -> usize { total.by_function.values().map(|c| c[i]).sum() };
     eprintln!(
-        "FMU fuzz: {} seeds, {} FMI calls ({} illegal in their state, {} instantiations, {} \
-         fmi2OK steps, {} values read back and checked) in {:.1} s; statuses: OK {}, Warning \
+        "FMU fuzz: {} seeds, {} FMI calls ({} illegal in their state, {} instantiations of which \
+         {} refused on purpose, {} fmi2OK steps, {} values read back and checked) in {:.1} s; statuses: OK {}, Warning \
          {}, Discard {}, Error {}, Fatal {}",
         seeds.len(),
         total.calls,
         total.illegal,
         total.instantiations,
+        total.refused_instantiations,
         total.steps_ok,
         total.values_checked,
         started.elapsed().as_secs_f64(),
@@ -1830,7 +1801,7 @@ impl<'a> StateProbe<'a> {
         let c = self.inst.c;
         self.damage.tried += 1;
         let mut p: FmuState = ptr::null_mut();
-        let data: *const c_char = if bytes.is_empty() && self.damage.tried % 2 == 0 {
+        let data: *const c_char = if bytes.is_empty() && self.damage.tried.is_multiple_of(2) {
             ptr::null()
         } else {
             bytes.as_ptr().cast()
@@ -1878,7 +1849,7 @@ impl<'a> StateProbe<'a> {
             assert_eq!(unsafe { (api.FreeFMUstate)(c, &mut p) }, OK);
         }
         // Still usable: the good state restores and steps exactly as before.
-        if self.damage.tried % 7 == 0 || !must_refuse {
+        if self.damage.tried.is_multiple_of(7) || !must_refuse {
             assert_eq!(
                 self.restore_and_step(),
                 self.reference,

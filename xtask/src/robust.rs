@@ -154,14 +154,22 @@ pub fn valgrind(ctx: &Ctx) -> Result<(), String> {
             "-lm",
         ],
     )?;
-    let outputs: Vec<u32> = d
+    // The driver reads the Real outputs first..=last: the run of consecutive value references
+    // from the lowest one.
+    let mut outputs: Vec<u32> = d
         .variables
         .iter()
         .filter(|v| v.causality == "output" && v.kind == "Real")
         .filter_map(|v| v.value_reference.parse().ok())
         .collect();
-    let (first, last) = (outputs.iter().min(), outputs.iter().max());
-    let (first, last) = first.zip(last).ok_or("no Real outputs")?;
+    outputs.sort_unstable();
+    let first = *outputs.first().ok_or("no Real outputs")?;
+    let last = outputs
+        .iter()
+        .zip(first..)
+        .take_while(|(vr, expected)| *vr == expected)
+        .last()
+        .map_or(first, |(vr, _)| *vr);
     let resources = format!("file://{}", dir.join("resources").display());
     let vrs = [
         vr(&d, "N_V")?,
