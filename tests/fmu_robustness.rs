@@ -1007,13 +1007,9 @@ impl<'a> Fuzz<'a> {
     }
 
     fn set(&mut self, k: usize) {
-        let kind = *self.rng.pick(&[
-            Type::Real,
-            Type::Real,
-            Type::Integer,
-            Type::Boolean,
-            Type::String,
-        ]);
+        use Type::{Boolean, Integer, Real};
+        // Reals most: the inputs and most parameters are Real.
+        let kind = *self.rng.pick(&[Real, Real, Integer, Boolean, Type::String]);
         let vrs = self.pick_vrs(kind, 4);
         self.set_values(k, kind, vrs);
     }
@@ -1091,21 +1087,17 @@ impl<'a> Fuzz<'a> {
     }
 
     fn get(&mut self, k: usize) {
-        let kind = *self.rng.pick(&[
-            Type::Real,
-            Type::Real,
-            Type::Real,
-            Type::Integer,
-            Type::Boolean,
-            Type::String,
-        ]);
+        use Type::{Boolean, Integer, Real};
+        let kind = *self
+            .rng
+            .pick(&[Real, Real, Real, Integer, Boolean, Type::String]);
         let vrs = self.pick_vrs(kind, 5);
-        self.get_checked(k, kind, &vrs);
+        self.get_checked(k, kind, &vrs, true);
     }
 
     /// fmi2Get`kind` of `vrs`, checked: status as the model predicts, parameters and inputs
     /// read back as set, every Real finite.
-    fn get_checked(&mut self, k: usize, kind: Type, vrs: &[Vr]) -> Status {
+    fn get_checked(&mut self, k: usize, kind: Type, vrs: &[Vr], may_null: bool) -> Status {
         let f = F::Get(TypeKey::of(kind));
         let legal = self.legal(k, f);
         let o = self.slots[k].o.clone();
@@ -1118,7 +1110,9 @@ impl<'a> Fuzz<'a> {
             .flatten()
             .any(|v| v.causality == "output" && !v.name.starts_with("trim_"));
         let trim_outputs = vars.iter().flatten().any(|v| v.name.starts_with("trim_"));
-        let expect: Expect = if !(legal && well_typed) {
+        // Now and then a NULL array with nvr > 0: FMI 2.0 does not allow it, so fmi2Error.
+        let null_array = may_null && !vrs.is_empty() && self.rng.chance(0.02);
+        let expect: Expect = if !(legal && well_typed) || null_array {
             Expect::Exactly(ERROR)
         } else if (o.state == St::Init && (computed || trim_outputs))
             || (computed && (o.run_blades.is_none() || o.wild_inputs(&self.vars)))
@@ -1135,15 +1129,29 @@ impl<'a> Fuzz<'a> {
         let mut reals = vec![f64::NAN; n];
         let mut ints = vec![-7 as c_int; n];
         let mut strings = vec![ptr::null::<c_char>(); n];
+        let null_vr = null_array && self.rng.chance(0.5);
+        let vr = if null_vr { ptr::null() } else { vrs.as_ptr() };
+        fn out<T>(v: &mut [T], null: bool) -> *mut T {
+            if null {
+                ptr::null_mut()
+            } else {
+                v.as_mut_ptr()
+            }
+        }
+        let null_out = null_array && !null_vr;
         let status = unsafe {
             match kind {
-                Type::Real => (api.GetReal)(c, vrs.as_ptr(), n, reals.as_mut_ptr()),
-                Type::Integer => (api.GetInteger)(c, vrs.as_ptr(), n, ints.as_mut_ptr()),
-                Type::Boolean => (api.GetBoolean)(c, vrs.as_ptr(), n, ints.as_mut_ptr()),
-                Type::String => (api.GetString)(c, vrs.as_ptr(), n, strings.as_mut_ptr()),
+                Type::Real => (api.GetReal)(c, vr, n, out(&mut reals, null_out)),
+                Type::Integer => (api.GetInteger)(c, vr, n, out(&mut ints, null_out)),
+                Type::Boolean => (api.GetBoolean)(c, vr, n, out(&mut ints, null_out)),
+                Type::String => (api.GetString)(c, vr, n, out(&mut strings, null_out)),
             }
         };
-        let desc = format!("{}({vrs:?})", f.name());
+        let desc = format!(
+            "{}({vrs:?}{})",
+            f.name(),
+            if null_array { ", a NULL array" } else { "" }
+        );
         self.check(k, f, desc.clone(), status, expect);
         if status != OK {
             return status;
@@ -1232,7 +1240,7 @@ impl<'a> Fuzz<'a> {
                 self.slots[k].o.time = t + h;
                 // After fmi2OK, every output is finite.
                 let outputs = self.vars.outputs.clone();
-                self.get_checked(k, Type::Real, &outputs);
+                self.get_checked(k, Type::Real, &outputs, false);
             }
             DISCARD => {
                 let o = &mut self.slots[k].o;
@@ -2005,8 +2013,15 @@ fn damaged_serialized_states() {
 // ---------------------------------------------------------------------------------------------
 
 /// One run: aircraft, N_V, a collective input from 0.2 s; the bits of every output at every
-/// communication point (1 s at 0.01 s).
-fn run_bits(fmu: &Fmu, aircraft: &str, n_v: i32, input: f64) -> Vec<u64> {
+/// communication point (3 s at 0.01 s).
+/// With `start`, the threads wait for each other after initializing, so the steps overlap.
+fn run_bits(
+    fmu: &Fmu,
+    aircraft: &str,
+    n_v: i32,
+    input: f64,
+    start: Option<&std::sync::Barrier>,
+) -> Vec<u64> {
     let mut inst = Instance::new(fmu, aircraft);
     let s = CString::new(aircraft).unwrap();
     let vr = fmu.vr("aircraft");
@@ -2015,10 +2030,13 @@ fn run_bits(fmu: &Fmu, aircraft: &str, n_v: i32, input: f64) -> Vec<u64> {
         OK
     );
     inst.initialize(&[("N_V", n_v)], &[]);
+    if let Some(b) = start {
+        b.wait();
+    }
     let outputs = fmu.real_outputs();
     let d_theta0 = fmu.vr("d_theta0");
     let mut bits = Vec::new();
-    for k in 0..100 {
+    for k in 0..300 {
         if k == 20 {
             assert_eq!(
                 unsafe { (fmu.api.SetReal)(inst.c, &d_theta0, 1, &input) },
@@ -2048,14 +2066,15 @@ fn eight_threads_match_one_alone() {
     ];
     let alone: Vec<Vec<u64>> = runs
         .iter()
-        .map(|(a, n, u)| run_bits(&fmu, a, *n, *u))
+        .map(|(a, n, u)| run_bits(&fmu, a, *n, *u, None))
         .collect();
+    let start = std::sync::Barrier::new(runs.len());
     let together: Vec<Vec<u64>> = std::thread::scope(|scope| {
         let handles: Vec<_> = runs
             .iter()
             .map(|(a, n, u)| {
-                let fmu = &fmu;
-                scope.spawn(move || run_bits(fmu, a, *n, *u))
+                let (fmu, start) = (&fmu, &start);
+                scope.spawn(move || run_bits(fmu, a, *n, *u, Some(start)))
             })
             .collect();
         handles.into_iter().map(|h| h.join().unwrap()).collect()
