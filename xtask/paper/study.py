@@ -255,8 +255,15 @@ class Study:
         verdict = ("largest NormErr over p, q, r, beta0, a_z and both doublets: "
                    + ", ".join(f"{worst[m]:.2f} % at N_V = {m}" for m in modes(n)[1:])
                    + " (paper, AW09: 0.84 % at N_V = 5, 0.31 % at 10, 0.15 % at 15).")
-        verdict = ("Reproduced: " if worst[n] < 2.0 and worst[3 * n] <= worst[n] else "Not reproduced: ") + verdict
-        self.report.claim(f"3 ({aircraft})", "nonlinear doublets: NormErr below 1 %", verdict)
+        if worst[n] < 1.0 and worst[3 * n] <= worst[n]:
+            verdict = "Reproduced: " + verdict
+        elif worst[n] < 2.0 and worst[3 * n] <= worst[n]:
+            verdict = ("Partly: " + verdict + " Above the paper's 1 % for this even-N rotor, whose "
+                       "virtual blades converge to a trim of their own (claim 1); the error "
+                       "falls with N_V.")
+        else:
+            verdict = "Not reproduced: " + verdict
+        self.report.claim(f"3 ({aircraft})", "nonlinear doublets: NormErr below 1 % at N_V = N", verdict)
 
     # 4 ---------------------------------------------------------------------------------------
     def oscillating_loads(self, aircraft, n, progress):
