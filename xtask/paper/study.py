@@ -34,6 +34,8 @@ TIMING_REPETITIONS = 5
 DOUBLET_KT = 60.0
 ACCURACY_STEP = 0.001  # internal RK4 step of every accuracy run, s (2.5 deg of azimuth or less)
 COMM_STEP = 0.01
+SIM_DURATION = 30.0  # s, real-time-factor runs
+SIM_REPETITIONS = 3
 PAPER_NORM_ERR = {  # Capone and Aba, Table 1 (AW09): p, q, r, beta0, a_z, percent
     5: [0.31, 0.72, 0.84, 0.08, 0.09],
     10: [0.12, 0.13, 0.31, 0.03, 0.03],
@@ -179,15 +181,22 @@ class Study:
                    f"x{min(growth):.1f} to x{max(growth):.1f} of N_V = N.")
         verdict = ("Reproduced: " if min(speedups) > 10 else "Not reproduced: ") + verdict
         self.report.claim(f"2 ({aircraft})", "trim cost: > 10x cheaper, grows slightly with N_V", verdict)
-        # Real-time factor of a 20 s co-simulation at a 0.01 s communication step.
+        # Real-time factor of a co-simulation at a 0.01 s communication step: the fastest of
+        # SIM_REPETITIONS runs, the modes interleaved so that machine load affects all alike.
+        walls = {n_v: [] for n_v in modes(n)}
+        for _ in range(SIM_REPETITIONS):
+            for n_v in modes(n):
+                step = 0.005 if n_v else self.real_blade_step(aircraft)
+                run = self.fmu.run(aircraft, n_v, DOUBLET_KT, SIM_DURATION, COMM_STEP,
+                                   outputs=["q"], step_internal=step, altitude_m=ALTITUDE_M)
+                walls[n_v].append(run.wall_time_s)
+        progress.update(len(modes(n)))
         rtf_rows = []
         for n_v in modes(n):
             step = 0.005 if n_v else self.real_blade_step(aircraft)
-            run = self.fmu.run(aircraft, n_v, DOUBLET_KT, 20.0, COMM_STEP, outputs=["q"],
-                               step_internal=step, altitude_m=ALTITUDE_M)
-            progress.update(1)
-            rtf_rows.append([label(n_v), f"{step * 1e3:.3f}", f"{run.wall_time_s:.3f}",
-                             f"{20.0 / run.wall_time_s:.0f}"])
+            wall = min(walls[n_v])
+            rtf_rows.append([label(n_v), f"{step * 1e3:.3f}", f"{wall:.3f}",
+                             f"{SIM_DURATION / wall:.0f}"])
         self.report.section(
             f"2. Computational load, {aircraft}",
             f"Trim wall time, median of {TIMING_REPETITIONS} repetitions in the same run, from the "
@@ -197,9 +206,10 @@ class Study:
             table=(header, table),
         )
         self.report.paragraph(
-            "Simulation: 20 s of co-simulation through fmpy from a 60 kt trim, communication "
-            "step 0.01 s; the internal RK4 step is 5 deg of azimuth for the real blades and 5 ms "
-            "for virtual blades.", command="python xtask/paper/study.py (section 2)",
+            f"Simulation: {SIM_DURATION:.0f} s of co-simulation through fmpy from a 60 kt trim, "
+            "communication step 0.01 s, outputs read every step; the internal RK4 step is 5 deg "
+            "of azimuth for the real blades and 5 ms for virtual blades; wall time of the stepping "
+            f"loop, fastest of {SIM_REPETITIONS} interleaved runs.", command="python xtask/paper/study.py (section 2)",
             table=(["model", "internal step (ms)", "wall time (s)", "real-time factor"], rtf_rows))
 
     def real_blade_step(self, aircraft):
