@@ -12,6 +12,7 @@ use crate::analysis::condition::FlightCondition;
 use crate::analysis::trim::{trim, TrimError, TrimOptions};
 use crate::fmi2::parameters::Parameters;
 use crate::physics::frames::Vec3;
+use crate::physics::integrator::real_blade_step;
 use crate::physics::model::{Controls, Model};
 
 /// Where a run starts.
@@ -41,12 +42,37 @@ pub struct StartFailure {
 
 /// The start point for `params` on `model` (built with the chosen N_V). A failed trim is an
 /// error naming the failing equations.
+///
+/// With real blades (N_V = 0) a `step_size_internal` that advances the rotor by more than
+/// [`REAL_BLADE_STEP_DEG`] of azimuth gives a warning: the revolution is then not resolved
+/// (DESIGN.md 3.7).
 pub fn start_point(model: &Model, params: &Parameters) -> Result<StartPoint, StartFailure> {
-    if params.trim {
-        trim_start(model, params)
+    let mut start = if params.trim {
+        trim_start(model, params)?
     } else {
-        Ok(untrimmed(model, params))
+        untrimmed(model, params)
+    };
+    start.warning = azimuth_resolution_warning(model, params.step_size_internal);
+    Ok(start)
+}
+
+/// Largest rotor azimuth per RK4 sub-step that resolves the revolution of the real blades, deg.
+pub const REAL_BLADE_STEP_DEG: f64 = 5.0;
+
+/// The warning for real blades stepped too coarsely, if any.
+pub fn azimuth_resolution_warning(model: &Model, step: f64) -> Option<String> {
+    if model.mode != crate::BladeMode::Real {
+        return None;
     }
+    let limit = real_blade_step(model, REAL_BLADE_STEP_DEG);
+    (step > limit * (1.0 + 1e-9)).then(|| {
+        format!(
+            "step_size_internal = {step} s advances the rotor by {:.1} deg per RK4 sub-step; the \
+             real blades (N_V = 0) need {REAL_BLADE_STEP_DEG} deg or less, i.e. at most {limit:.6} s, \
+             to resolve the revolution",
+            step / limit * REAL_BLADE_STEP_DEG
+        )
+    })
 }
 
 fn untrimmed(model: &Model, params: &Parameters) -> StartPoint {

@@ -251,6 +251,34 @@ fn a_step_is_n_equal_rk4_sub_steps() {
 }
 
 #[test]
+fn real_blades_stepped_coarser_than_5_deg_of_azimuth_start_with_a_warning() {
+    // Bo105: 5 deg of azimuth is 1.97 ms at 44.4 rad/s.
+    for (n_v, step, warned) in [(0, 0.0019, false), (0, 0.004, true), (8, 0.004, false)] {
+        let (mut i, log) = instance();
+        assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
+        i.set_string(&[VR_AIRCRAFT], &["bo105".to_string()]);
+        i.set_integer(&[VR_N_V], &[n_v]);
+        i.set_boolean(&[VR_TRIM], &[false]);
+        i.set_real(&[VR_STEP_SIZE_INTERNAL], &[step]);
+        assert_eq!(i.enter_initialization_mode(), Status::Ok);
+        let status = i.exit_initialization_mode();
+        let expected = if warned { Status::Warning } else { Status::Ok };
+        assert_eq!(
+            status,
+            expected,
+            "N_V = {n_v}, step {step}: {:?}",
+            log.borrow()
+        );
+        let said = log
+            .borrow()
+            .iter()
+            .any(|m| m.2.contains("need 5 deg or less"));
+        assert_eq!(said, warned, "N_V = {n_v}, step {step}: {:?}", log.borrow());
+        assert_eq!(i.state(), State::StepComplete);
+    }
+}
+
+#[test]
 fn untrimmed_start_is_the_initial_state_with_zero_controls() {
     let (mut i, _) = running(|i| {
         i.set_boolean(&[VR_TRIM], &[false]);
