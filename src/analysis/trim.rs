@@ -334,20 +334,11 @@ pub(crate) fn solve(
     let mut iterations = 0;
     let mut stalls = 0;
     loop {
-        if r.iter().any(|v| !v.is_finite()) {
-            return Err(not_converged(
-                model,
-                problem,
-                iterations,
-                &r,
-                &weights,
-                options.tolerance,
-            ));
-        }
-        if max_abs(&r) < options.tolerance {
+        let diverged = r.iter().any(|v| !v.is_finite());
+        if !diverged && max_abs(&r) < options.tolerance {
             break;
         }
-        if iterations >= options.max_iterations || stalls >= 4 {
+        if diverged || iterations >= options.max_iterations || stalls >= 4 {
             return Err(not_converged(
                 model,
                 problem,

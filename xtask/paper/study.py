@@ -26,6 +26,7 @@ from report import Report  # noqa: E402
 import signals  # noqa: E402
 
 AIRCRAFT = {"aw09": 5, "bo105": 4}
+ROTOR_SPEED = {"aw09": 39.0, "bo105": 44.4}  # main-rotor Omega, rad/s (aircraft/*.toml)
 ALTITUDE_FT = 1000.0
 ALTITUDE_M = ALTITUDE_FT * 0.3048
 SWEEP_KT = list(range(0, 141, 10))
@@ -213,8 +214,7 @@ class Study:
             table=(["model", "internal step (ms)", "wall time (s)", "real-time factor"], rtf_rows))
 
     def real_blade_step(self, aircraft):
-        omega = {"aw09": 39.0, "bo105": 44.4}[aircraft]
-        return np.radians(5.0) / omega
+        return np.radians(5.0) / ROTOR_SPEED[aircraft]
 
     # 3 ---------------------------------------------------------------------------------------
     def doublets(self, aircraft, n, progress):
@@ -278,8 +278,7 @@ class Study:
     # 4 ---------------------------------------------------------------------------------------
     def oscillating_loads(self, aircraft, n, progress):
         dt = 0.001
-        omega = {"aw09": 39.0, "bo105": 44.4}[aircraft]
-        rev_hz = omega / (2 * np.pi)
+        rev_hz = ROTOR_SPEED[aircraft] / (2 * np.pi)
         outputs = ["a_x", "a_y", "a_z"]
         runs = {}
         for n_v in [0, n]:
