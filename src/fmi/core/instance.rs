@@ -10,7 +10,7 @@
 //! failure of the computation itself at fmi2ExitInitializationMode moves it to the Error state,
 //! from which fmi2Reset, fmi2SetFMUstate, fmi2FreeInstance and the getters remain.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use super::logger::{Category, Logger, Status};
 use super::model::{Context, DerivativeRequest, Failure, FmuModel, Interface, StateArray};
@@ -69,6 +69,23 @@ fn within_time_tolerance(a: f64, b: f64) -> bool {
     (a - b).abs() <= TIME_TOLERANCE * a.abs().max(b.abs()).max(1.0)
 }
 
+/// Why the FMU's resources directory `dir` cannot serve files, if it cannot: it does not exist,
+/// is not a directory, or cannot be listed. The instance goes on without its resources (the
+/// built-in data and files given by absolute path), so this is a warning, never silent.
+fn unreadable_resources(dir: &Path) -> Option<String> {
+    let problem = match std::fs::read_dir(dir) {
+        Ok(_) => return None,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => "does not exist".to_string(),
+        Err(_) if !dir.is_dir() && dir.exists() => "is not a directory".to_string(),
+        Err(e) => format!("cannot be read ({e})"),
+    };
+    Some(format!(
+        "the resources directory \"{}\" (from the resource location) {problem}: files in the \
+         FMU's resources are not available, only the built-in data and files given by absolute path",
+        dir.display()
+    ))
+}
+
 impl<M: FmuModel> Instance<M> {
     /// A new instance in state Instantiated (fmi2Instantiate has checked its arguments).
     pub fn new(name: &str, resources: Option<PathBuf>, logger: Logger) -> Instance<M> {
@@ -82,12 +99,16 @@ impl<M: FmuModel> Instance<M> {
         resources: Option<PathBuf>,
         logger: Logger,
     ) -> Instance<M> {
+        let logger = logger.with_categories(M::LOG_CATEGORIES);
+        if let Some(problem) = resources.as_deref().and_then(unreadable_resources) {
+            logger.status(Status::Warning, &problem);
+        }
         let ctx = Context {
             name: name.to_string(),
             interface: Interface::CoSimulation,
             version,
             resources,
-            logger: logger.with_categories(M::LOG_CATEGORIES),
+            logger,
             state: State::Instantiated,
             time: 0.0,
             stop_time: None,

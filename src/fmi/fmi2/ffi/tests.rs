@@ -403,3 +403,49 @@ fn fmu_states_belong_to_their_instance() {
         fmi2FreeInstance(b);
     }
 }
+
+/// A resource location whose directory does not exist is a warning naming it (the instance goes
+/// on with the built-in data); an existing directory gives none.
+#[test]
+#[cfg(all(
+    target_os = "linux",
+    any(target_arch = "x86_64", target_arch = "aarch64")
+))]
+fn a_missing_resources_directory_is_logged() {
+    let warnings = |m: &Messages| -> Vec<String> {
+        m.lock()
+            .unwrap()
+            .iter()
+            .filter(|(s, ..)| *s == Status::Warning as Fmi2Status)
+            .map(|(.., text)| text.clone())
+            .collect()
+    };
+    let m = Messages::default();
+    let c = instantiate_with(&m, &guid(), FMI2_CO_SIMULATION);
+    assert!(!c.is_null());
+    let w = warnings(&m);
+    assert!(
+        w.iter()
+            .any(|w| w.contains("\"/nonexistent/resources\"") && w.contains("does not exist")),
+        "{w:?}"
+    );
+    unsafe { fmi2FreeInstance(c) };
+
+    let m = Messages::default();
+    let cb = callbacks(&m);
+    let dir = CString::new(format!("file://{}/aircraft", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let c = unsafe {
+        fmi2Instantiate(
+            c"inst".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid().as_ptr(),
+            dir.as_ptr(),
+            &cb,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    assert_eq!(warnings(&m), Vec::<String>::new());
+    unsafe { fmi2FreeInstance(c) };
+}
