@@ -1,6 +1,6 @@
 //! Steady flight conditions to trim for (DESIGN.md 4 presets).
 
-use crate::analysis::trim::TrimError;
+use crate::analysis::trim_error::TrimError;
 
 /// Knots to m/s.
 pub const KNOT: f64 = 1852.0 / 3600.0;

@@ -32,8 +32,8 @@
 //!
 //! [`LinearModel::reduce_rigid_body`] condenses the rotor, inflow and wake-lag states out
 //! quasi-statically (so the reduced model of a lagged wake is that of the quasi-static wake);
-//! [`LinearModel::modes`] gives eigenvalues with frequency, damping and a label
-//! ([`crate::analysis::modes`]).
+//! `LinearModel::modes` (in the `modes` module, which builds on this one) gives eigenvalues
+//! with frequency, damping and a label.
 
 use crate::analysis::passage::simulate_passage;
 use crate::physics::model::{body_index, Controls, Model, ModelError};
@@ -121,7 +121,7 @@ pub struct LinearModel {
     /// The kind of each state (sets the perturbation and the mode-label scaling).
     pub kinds: Vec<StateKind>,
     /// Velocity that counts as one radian of motion when modes are labelled: the airspeed at
-    /// the point, at least 10 m/s (see [`crate::analysis::modes`]).
+    /// the point, at least 10 m/s (see the `modes` module).
     pub reference_speed: f64,
     /// Name, rotor speed Omega (rad/s) and tip speed Omega R (m/s) of each main rotor, for the
     /// mode labels (advancing vs regressing flap, inflow scaling).
@@ -471,11 +471,6 @@ impl LinearModel {
             t = if i + 1 == steps { duration } else { t + h };
         }
         Ok(out)
-    }
-
-    /// The modes: eigenvalues of A with frequency, damping and label ([`crate::analysis::modes`]).
-    pub fn modes(&self) -> Vec<crate::analysis::modes::Mode> {
-        crate::analysis::modes::modes(self)
     }
 }
 

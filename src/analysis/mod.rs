@@ -16,6 +16,7 @@
 //! ```
 
 pub mod condition;
+pub mod evaluator;
 pub mod harmonics;
 pub mod linearize;
 pub mod metrics;
@@ -26,3 +27,4 @@ pub mod periodic;
 pub mod problem;
 pub mod sweep;
 pub mod trim;
+pub mod trim_error;

@@ -450,6 +450,13 @@ pub fn modes(lin: &LinearModel) -> Vec<Mode> {
     modes_in(lin, airspeed(lin) >= 10.0)
 }
 
+impl LinearModel {
+    /// The modes: eigenvalues of A with frequency, damping and label ([`modes`]).
+    pub fn modes(&self) -> Vec<Mode> {
+        modes(self)
+    }
+}
+
 fn modes_in(lin: &LinearModel, forward_flight: bool) -> Vec<Mode> {
     let mut eig: Vec<Complex<f64>> = lin.a.complex_eigenvalues().iter().copied().collect();
     eig.sort_by(|a, b| a.norm().total_cmp(&b.norm()).then(b.im.total_cmp(&a.im)));

@@ -18,9 +18,9 @@
 //! to the same orbit, since the unknowns are then exactly the initial states whose
 //! finite-horizon Jacobian is built.
 
+use crate::analysis::evaluator::{Evaluated, Evaluator, TrimMethod, TrimPoint};
 use crate::analysis::passage::simulate_passage;
 use crate::analysis::problem::{Quantity, TrimProblem, Unknown};
-use crate::analysis::trim::{Evaluated, Evaluator, TrimMethod, TrimPoint};
 use crate::physics::model::{body_index, Model, ModelError};
 
 /// Finite-horizon residuals of the real-blade model.

@@ -2,7 +2,8 @@
 //! and which state derivatives and outputs are frozen at target values (the equations).
 
 use crate::analysis::condition::FlightCondition;
-use crate::analysis::trim::{TrimError, TrimPoint};
+use crate::analysis::evaluator::TrimPoint;
+use crate::analysis::trim_error::TrimError;
 use crate::physics::atmosphere::isa;
 use crate::physics::frames::Vec3;
 use crate::physics::model::{body_index as bx, Controls, Model};

@@ -9,33 +9,19 @@
 //! Jacobian.
 
 use crate::analysis::condition::{FlightCondition, KNOT};
+use crate::analysis::evaluator::{Evaluated, Evaluator, InstantEvaluator};
+pub use crate::analysis::evaluator::{TrimMethod, TrimPoint};
 use crate::analysis::periodic::PeriodicEvaluator;
 use crate::analysis::problem::{
     default_start, equation_name, equation_scale, output_index, unknown_name, unknown_scale,
     TrimProblem, Unknown,
 };
-use crate::physics::model::{Controls, Model, ModelError};
+pub use crate::analysis::trim_error::TrimError;
+use crate::physics::model::{Controls, Model};
 use crate::physics::output_names::Output;
 use crate::physics::rotor::mbc::BladeMode;
 use nalgebra::{DMatrix, DVector};
 use std::time::Instant;
-
-/// A state and controls: a trim start or result. For the real blades `state` is the initial
-/// state of the periodic orbit at rotor azimuth `psi_r` as stored in it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TrimPoint {
-    pub state: Vec<f64>,
-    pub controls: Controls,
-}
-
-/// Which trim ran.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum TrimMethod {
-    /// Virtual blades: f(x, u) frozen directly (time-invariant model).
-    Virtual,
-    /// Real blades: mean derivatives over one blade passage frozen (periodic trim).
-    Periodic,
-}
 
 /// Solver settings.
 #[derive(Debug, Clone)]
@@ -89,105 +75,6 @@ impl TrimReport {
     /// One output at trim (a passage mean for the periodic trim).
     pub fn output(&self, o: Output) -> f64 {
         self.outputs[output_index(o)]
-    }
-}
-
-/// Why a trim failed. Display is one line that names the problem.
-#[derive(Debug, Clone, PartialEq)]
-pub enum TrimError {
-    Model(ModelError),
-    /// The flight condition is out of range.
-    Condition(String),
-    /// The freeze/float problem is malformed.
-    Problem(String),
-    /// The Jacobian is singular; the cause names the unknown and equation involved.
-    Singular(String),
-    NotConverged {
-        iterations: usize,
-        residual: f64,
-        /// The worst equations (name, residual), largest weighted residual first.
-        failing: Vec<(String, f64)>,
-    },
-}
-
-impl std::fmt::Display for TrimError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            TrimError::Model(e) => write!(f, "{e}"),
-            TrimError::Condition(s) => write!(f, "flight condition: {s}"),
-            TrimError::Problem(s) => write!(f, "trim problem: {s}"),
-            TrimError::Singular(s) => write!(f, "trim Jacobian is singular: {s}"),
-            TrimError::NotConverged {
-                iterations,
-                residual,
-                failing,
-            } => {
-                let list: Vec<String> = failing
-                    .iter()
-                    .map(|(n, r)| format!("{n} = {r:.3e}"))
-                    .collect();
-                write!(
-                    f,
-                    "trim did not converge in {iterations} iterations (largest residual {residual:.3e}); \
-                     not converged: {}",
-                    list.join(", ")
-                )
-            }
-        }
-    }
-}
-
-impl std::error::Error for TrimError {}
-
-impl From<ModelError> for TrimError {
-    fn from(e: ModelError) -> Self {
-        TrimError::Model(e)
-    }
-}
-
-/// What an evaluator returns at one point.
-pub(crate) struct Evaluated {
-    /// f(x, u), or the mean derivative over a passage.
-    pub derivatives: Vec<f64>,
-    /// g(x, u) or its passage mean, `Output::ALL` order; empty when not asked for.
-    pub outputs: Vec<f64>,
-    /// x, or its passage mean.
-    pub mean_state: Vec<f64>,
-    /// The state the next Newton step is added to: x itself, or for the periodic trim x with
-    /// its phase-adjusted entries.
-    pub base: Vec<f64>,
-}
-
-/// The residual source of the Newton iteration.
-pub(crate) trait Evaluator {
-    fn evaluate(&self, point: &TrimPoint, with_outputs: bool) -> Result<Evaluated, ModelError>;
-    fn method(&self) -> TrimMethod;
-}
-
-/// The time-invariant (virtual-blade) evaluator: f and g at the point.
-pub(crate) struct InstantEvaluator<'a> {
-    pub model: &'a Model,
-}
-
-impl Evaluator for InstantEvaluator<'_> {
-    fn evaluate(&self, p: &TrimPoint, with_outputs: bool) -> Result<Evaluated, ModelError> {
-        self.model.check_inputs(&p.state, &p.controls)?;
-        let ev = self.model.evaluate(&p.state, &p.controls);
-        let outputs = if with_outputs {
-            self.model.outputs_from(&p.state, &p.controls, &ev).to_vec()
-        } else {
-            Vec::new()
-        };
-        Ok(Evaluated {
-            derivatives: ev.x_dot,
-            outputs,
-            mean_state: p.state.clone(),
-            base: p.state.clone(),
-        })
-    }
-
-    fn method(&self) -> TrimMethod {
-        TrimMethod::Virtual
     }
 }
 
