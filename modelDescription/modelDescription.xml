@@ -113,7 +113,7 @@
   <ModelVariables>
     <!-- 1 -->
     <ScalarVariable name="aircraft" valueReference="1" causality="parameter" variability="fixed"
-      description="Aircraft to simulate: a built-in name (&quot;bo105&quot;, &quot;aw09&quot;) or the path of a TOML aircraft configuration file">
+      description="Aircraft to simulate when aircraft_type = 0 (custom, the default): a built-in name (&quot;bo105&quot;, &quot;aw09&quot;, &quot;xv15&quot;) or the path of a TOML aircraft configuration file; aircraft_type 1 to 3 selects a built-in aircraft instead">
       <String start="bo105"/>
     </ScalarVariable>
     <!-- 2 -->
@@ -440,6 +440,11 @@
     <ScalarVariable name="h_dot" valueReference="246" causality="output" variability="continuous"
       description="Climb rate h_dot = -d(z_D)/dt, m/s, positive up (displayUnit kt): the vertical component of the earth-relative CG velocity, from the state (body velocity and attitude); unlike V_T sin(gamma) it stays smooth in hover, where gamma of the ground velocity is not defined">
       <Real declaredType="Velocity" unit="m/s" displayUnit="kt"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="aircraft_type" valueReference="11" causality="parameter" variability="fixed"
+      description="Built-in aircraft chosen without a String parameter (for importers and SSP engines that cannot set one): 1 = bo105, 2 = aw09, 3 = xv15; 0 = custom: the aircraft the String parameter aircraft names (a built-in name or the path of a TOML aircraft file). Default 0: the String parameter aircraft decides">
+      <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
   </ModelVariables>
 

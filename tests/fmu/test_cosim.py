@@ -154,7 +154,14 @@ def test_the_ssp_archive_is_ssp_1_0_with_the_loop(fmus, tmp_path):
         for p in comp.iter(f"{{{ns['ssv']}}}Parameter"):
             (value,) = list(p)
             params[(comp.get("name"), p.get("name"))] = (value.tag.split("}")[1], value.get("value"))
-    assert params[("rotorcraft", "aircraft")] == ("String", "aw09")
+    assert params[("rotorcraft", "aircraft_type")] == ("Integer", "2")  # aw09, no String
+    assert all(kind != "String" for kind, _ in params.values())
+    sets = {s.get("name") for s in root.iter(f"{{{ns['ssv']}}}ParameterSet")}
+    assert sets == {system_files.PARAMETER_SET}, "one name: ecos applies one set name per run"
+    oms = root.find(f"{{{ns['ssd']}}}System/{{{ns['ssd']}}}Annotations/{{{ns['ssc']}}}Annotation")
+    assert oms.get("type") == "org.openmodelica"
+    master = oms.find(f".//{{{ns['oms']}}}FixedStepMaster")
+    assert float(master.get("stepSize")) == loop.COMM_STEP
     assert params[("rotorcraft", "N_V")] == ("Integer", "0")
     assert float(params[("rotorcraft", "V_trim")][1]) == pytest.approx(60 * loop.KNOT)
     assert params[("turbulence", "seed")] == ("Integer", "1")

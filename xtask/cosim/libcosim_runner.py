@@ -28,10 +28,7 @@ def run(system, duration, step, record):
 
     `record` maps component (instance) names to Real variable names; an unknown name is an
     error naming it. A time-series observer watches only these variables (libcosim's
-    last-value observer reads every variable of every FMU after each step, which includes the
-    rotorcraft FMU's Model Exchange state variables: those refuse fmi2GetReal when the
-    instance's aircraft or N_V is not the one the FMU's Model Exchange states were generated
-    for, which stops the run)."""
+    last-value observer would read every variable of every FMU after each step)."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimObserver import CosimObserver
 

@@ -85,11 +85,26 @@ def connections(autopilot=True):
     return wires
 
 
+# The rotorcraft FMU's Integer parameter `aircraft_type`: a built-in aircraft without the
+# String parameter `aircraft` (String parameters are the least supported type among importers
+# and SSP engines); 0 = custom, the String parameter decides.
+AIRCRAFT_TYPES = {"bo105": 1, "aw09": 2, "xv15": 3}
+
+
+def aircraft_parameter(aircraft):
+    """The rotorcraft parameter that selects `aircraft`: `aircraft_type` (Integer) for a
+    built-in aircraft, else the String `aircraft` (a TOML file in the FMU's resources)."""
+    if aircraft.lower() in AIRCRAFT_TYPES:
+        return {"aircraft_type": AIRCRAFT_TYPES[aircraft.lower()]}
+    return {"aircraft": aircraft}
+
+
 def parameters(case):
-    """Parameter values by component (name -> value; str, int, bool or float)."""
+    """Parameter values by component (name -> value; str, int, bool or float). No String for
+    a built-in aircraft ([`aircraft_parameter`])."""
     return {
         ROTORCRAFT: {
-            "aircraft": case.aircraft,
+            **aircraft_parameter(case.aircraft),
             "N_V": int(case.n_v),
             "V_trim": case.speed_kt * KNOT,
             "h_trim": float(case.altitude),

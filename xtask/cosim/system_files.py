@@ -3,9 +3,13 @@
 - `write_ssp(fmus, case, path)`: `ClosedLoop.ssp`, a ZIP with `SystemStructure.ssd` (SSP 1.0,
   namespaces http://ssp-standard.org/SSP1/...) and the three FMUs under `resources/`. Each
   component lists the connectors of its FMU's inputs and outputs; the parameters of
-  `loop_definition.parameters(case)` are inline ParameterBindings; the fixed communication
-  step is the OSP annotation of the DefaultExperiment (libcosim reads it; other importers
-  ignore it).
+  `loop_definition.parameters(case)` are inline ParameterBindings, no String among them for a
+  built-in aircraft (`aircraft_type`, Integer). SSP 1.0 applies every ParameterBinding of a
+  component (the ParameterSet's name only names it); ecos applies only the sets of the one
+  name given at its initialization, so every component's set has the same name
+  (`PARAMETER_SET`). The fixed communication step is written twice, as vendor annotations
+  (allowed by SSP): OSP's of the DefaultExperiment (libcosim) and OpenModelica's of the system
+  (OMSimulator loads an SSD only with it: a weakly coupled system, its fixed-step master).
 - `write_osp(fmus, case, directory)`: `OspSystemStructure.xml` (the OSP MSMI format of
   libcosim), with the FMUs referenced by absolute file paths, initial values and connections.
 
@@ -27,6 +31,7 @@ NS = {
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
     "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
+    "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
 }
 OSP_NS = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
 for _prefix, _uri in NS.items():
@@ -35,6 +40,9 @@ for _prefix, _uri in NS.items():
 SSD_NAME = "SystemStructure.ssd"
 SSP_NAME = "ClosedLoop.ssp"
 OSP_NAME = "OspSystemStructure.xml"
+# The one name of every component's ParameterSet: ecos applies the sets of one name per run
+# (ecospy: `EcosSimulation.init(parameter_set=PARAMETER_SET)`).
+PARAMETER_SET = "ClosedLoop"
 
 
 def q(prefix, tag):
@@ -102,7 +110,7 @@ def ssd_tree(fmus, case):
         binding = ET.SubElement(bindings, q("ssd", "ParameterBinding"))
         pvalues = ET.SubElement(binding, q("ssd", "ParameterValues"))
         pset = ET.SubElement(pvalues, q("ssv", "ParameterSet"), version="1.0",
-                             name=f"{component}_parameters")
+                             name=PARAMETER_SET)
         params = ET.SubElement(pset, q("ssv", "Parameters"))
         for name, value in values[component].items():
             p = ET.SubElement(params, q("ssv", "Parameter"), name=name)
@@ -112,6 +120,13 @@ def ssd_tree(fmus, case):
     for src, out, dst, inp in wiring:
         ET.SubElement(wires, q("ssd", "Connection"), startElement=src, startConnector=out,
                       endElement=dst, endConnector=inp)
+    system_annotations = ET.SubElement(system, q("ssd", "Annotations"))
+    oms = ET.SubElement(system_annotations, q("ssc", "Annotation"), type="org.openmodelica")
+    info = ET.SubElement(ET.SubElement(oms, q("oms", "Annotations")),
+                         q("oms", "SimulationInformation"))
+    ET.SubElement(info, q("oms", "FixedStepMaster"), description="oms-ma",
+                  stepSize=repr(case.step), absoluteTolerance="0.0001",
+                  relativeTolerance="0.0001")
     experiment = ET.SubElement(root, q("ssd", "DefaultExperiment"), startTime="0.0",
                                stopTime=repr(float(case.duration)))
     annotations = ET.SubElement(experiment, q("ssd", "Annotations"))

@@ -120,7 +120,7 @@ fn package_one(ctx: &Ctx, f: &ControlFmu, version: Fmi) -> Result<PathBuf, Strin
             0o644,
         ),
     ];
-    write_fmu(ctx, &d.model_identifier, &entries)
+    write_fmu(&crate::fmu::fmu_dir(ctx), &d.model_identifier, &entries)
 }
 
 /// `documentation/index.html`: what the FMU is, `about`, the variables.

@@ -323,10 +323,14 @@ pub fn target_dir(ctx: &Ctx) -> PathBuf {
 /// The aircraft and N_V whose continuous states the Model Exchange interface declares:
 /// `--aircraft NAME` and `--n-v K` of `cargo xtask fmu` (default: the starts of the parameters,
 /// bo105 with N_V = 10). The generated descriptions take them as the parameters' starts.
+///
+/// `--out DIR` writes the two rotorcraft FMUs into DIR instead of `target/fmu` (and not the
+/// control FMUs): a non-default build beside the default one the tests use.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeTarget {
     pub aircraft: String,
     pub n_v: usize,
+    pub out_dir: Option<PathBuf>,
 }
 
 impl MeTarget {
@@ -335,6 +339,7 @@ impl MeTarget {
         let mut t = MeTarget {
             aircraft: "bo105".into(),
             n_v: 10,
+            out_dir: None,
         };
         let mut it = args.iter();
         while let Some(a) = it.next() {
@@ -345,6 +350,7 @@ impl MeTarget {
             };
             match a.as_str() {
                 "--aircraft" => t.aircraft = value("--aircraft")?,
+                "--out" => t.out_dir = Some(PathBuf::from(value("--out")?)),
                 "--n-v" => {
                     let v = value("--n-v")?;
                     t.n_v = v
@@ -353,7 +359,7 @@ impl MeTarget {
                 }
                 other => {
                     return Err(format!(
-                        "unknown argument `{other}` (cargo xtask fmu [--aircraft NAME] [--n-v K])"
+                        "unknown argument `{other}` (cargo xtask fmu [--aircraft NAME] [--n-v K] [--out DIR])"
                     ))
                 }
             }
@@ -374,12 +380,24 @@ pub fn package(ctx: &Ctx) -> Result<PathBuf, String> {
 }
 
 /// Build both FMUs with the Model Exchange states of `target`.
+/// With `target.out_dir` only the two rotorcraft FMUs, into that directory.
 pub fn package_for(ctx: &Ctx, target: &MeTarget) -> Result<PathBuf, String> {
     let (xml, layout) = generated_description(ctx, target)?;
-    let fmu2 = package_fmi2(ctx, &xml, &layout)?;
-    package_fmi3(ctx, &xml, &layout)?;
-    crate::control_fmus::package(ctx)?;
+    let out_dir = match &target.out_dir {
+        Some(dir) => ctx.root.join(dir),
+        None => fmu_dir(ctx),
+    };
+    let fmu2 = package_fmi2(ctx, &xml, &layout, &out_dir)?;
+    package_fmi3(ctx, &xml, &layout, &out_dir)?;
+    if target.out_dir.is_none() {
+        crate::control_fmus::package(ctx)?;
+    }
     Ok(fmu2)
+}
+
+/// `target/fmu`, where the FMUs go.
+pub fn fmu_dir(ctx: &Ctx) -> PathBuf {
+    target_dir(ctx).join("fmu")
 }
 
 /// The packaged FMI 2.0 description (the source with the Model Exchange states of `target`
@@ -446,7 +464,12 @@ fn set_start(xml: &str, name: &str, value: &str) -> Result<String, String> {
 
 /// Build the release library and pack `target/fmu/Rotorcraft.fmu` (FMI 2.0 Co-Simulation and
 /// Model Exchange) with the generated description `xml` and the state list `layout`.
-pub fn package_fmi2(ctx: &Ctx, xml: &str, layout: &[u8]) -> Result<PathBuf, String> {
+pub fn package_fmi2(
+    ctx: &Ctx,
+    xml: &str,
+    layout: &[u8],
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
     run(
         ctx,
         &ctx.cargo,
@@ -461,13 +484,19 @@ pub fn package_fmi2(ctx: &Ctx, xml: &str, layout: &[u8]) -> Result<PathBuf, Stri
         &library,
         "linux64",
         "FMI 2.0 Co-Simulation and Model Exchange",
+        out_dir,
     )
 }
 
 /// Build the FMI 3.0 library (crate `fmi3/`, alone, so that the `rotorcraft` library in it is
 /// built without its fmi2 entry points) and pack `target/fmu/Rotorcraft3.fmu` with the FMI 3.0
 /// description generated from the FMI 2.0 one `xml2`.
-pub fn package_fmi3(ctx: &Ctx, xml2: &str, layout: &[u8]) -> Result<PathBuf, String> {
+pub fn package_fmi3(
+    ctx: &Ctx,
+    xml2: &str,
+    layout: &[u8],
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
     run(
         ctx,
         &ctx.cargo,
@@ -492,6 +521,7 @@ pub fn package_fmi3(ctx: &Ctx, xml2: &str, layout: &[u8]) -> Result<PathBuf, Str
         &library,
         "x86_64-linux",
         "FMI 3.0 Co-Simulation and Model Exchange",
+        out_dir,
     )
 }
 
@@ -501,7 +531,7 @@ fn read_model_description(ctx: &Ctx) -> Result<String, String> {
         .map_err(|e| format!("cannot read {}: {e}", xml_path.display()))
 }
 
-/// Pack `<id>.fmu` (id: the model identifier of `xml`) in `target/fmu`: the description, the
+/// Pack `<id>.fmu` (id: the model identifier of `xml`) in `out_dir`: the description, the
 /// library as `binaries/<platform>/<id>.so`, the aircraft and the documentation.
 fn pack(
     ctx: &Ctx,
@@ -510,6 +540,7 @@ fn pack(
     library: &Path,
     platform: &str,
     interface: &str,
+    out_dir: &Path,
 ) -> Result<PathBuf, String> {
     let root = &ctx.root;
     let d = read_description(xml).map_err(|e| format!("{MODEL_DESCRIPTION}: {e}"))?;
@@ -558,13 +589,16 @@ fn pack(
         0o644,
     ));
 
-    write_fmu(ctx, &d.model_identifier, &entries)
+    write_fmu(out_dir, &d.model_identifier, &entries)
 }
 
-/// Write `entries` as `target/fmu/<model_identifier>.fmu`; the archive's path.
-pub fn write_fmu(ctx: &Ctx, model_identifier: &str, entries: &[Entry]) -> Result<PathBuf, String> {
-    let out_dir = target_dir(ctx).join("fmu");
-    std::fs::create_dir_all(&out_dir)
+/// Write `entries` as `<out_dir>/<model_identifier>.fmu`; the archive's path.
+pub fn write_fmu(
+    out_dir: &Path,
+    model_identifier: &str,
+    entries: &[Entry],
+) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let fmu = out_dir.join(format!("{model_identifier}.fmu"));
     write_zip(&fmu, entries)?;

@@ -48,12 +48,14 @@ usage: cargo xtask <command>
 commands:
   test              run every test: doctests, the FMU and its pytest suite, then nextest
                     (or cargo test)
-  fmu [--aircraft NAME] [--n-v K]
+  fmu [--aircraft NAME] [--n-v K] [--out DIR]
                     build the release libraries and write target/fmu/Rotorcraft.fmu (FMI 2.0)
                     and target/fmu/Rotorcraft3.fmu (FMI 3.0), both Co-Simulation and Model
                     Exchange; the Model Exchange states are those of NAME with N_V = K
-                    (default bo105, 10), which also become the starts of aircraft and N_V;
-                    also target/fmu/Turbulence.fmu and Autopilot.fmu (FMI 2.0 CS)
+                    (default bo105, 10), which also become the starts of aircraft and N_V
+                    (the FMU flies them when no start is set);
+                    also target/fmu/Turbulence.fmu and Autopilot.fmu (FMI 2.0 CS);
+                    with --out DIR only the two rotorcraft FMUs, into DIR
   fmu-unpack        fmu, then unpack it to target/fmu/unpacked (for tests/fmu_robustness.rs)
   valgrind          fmu-unpack, then valgrind memcheck over tests/valgrind/driver.c: 1,000
                     instantiate/trim/step/free cycles and a 60 s run
@@ -215,8 +217,19 @@ fn test_workspace(ctx: &Ctx) -> Result<(), String> {
     }
 }
 
+/// Where `cargo xtask test` packs the non-default FMUs (aw09 with real blades), whose
+/// declared starts the pytest suite flies (`tests/fmu/test_packed_starts.py`).
+const NON_DEFAULT_FMU_DIR: &str = "target/fmu/aw09_n_v0";
+
+/// The default FMUs in `target/fmu`, then the aw09 with N_V = 0 in [`NON_DEFAULT_FMU_DIR`].
 fn build_fmu(ctx: &Ctx) -> Result<(), String> {
-    fmu::package(ctx).map(|_| ())
+    fmu::package(ctx)?;
+    let non_default = fmu::MeTarget {
+        aircraft: "aw09".into(),
+        n_v: 0,
+        out_dir: Some(NON_DEFAULT_FMU_DIR.into()),
+    };
+    fmu::package_for(ctx, &non_default).map(|_| ())
 }
 
 /// The pytest suites `tests/fmu` (against `target/fmu/Rotorcraft.fmu` and `Rotorcraft3.fmu`,
@@ -244,10 +257,12 @@ fn test_fmu(ctx: &Ctx) -> Result<(), String> {
         ],
     )?;
     let cli = ctx.root.join("target").join("release").join("rotorcraft");
+    let non_default = ctx.root.join(NON_DEFAULT_FMU_DIR).into_os_string();
     let envs = [
         ("ROTORCRAFT_FMU", &fmu.into_os_string()),
         ("ROTORCRAFT_FMU3", &fmu3.into_os_string()),
         ("ROTORCRAFT_CLI", &cli.into_os_string()),
+        ("ROTORCRAFT_FMU_NON_DEFAULT_DIR", &non_default),
     ];
     // One process for the whole suite: tests/fmu/fmu_logging.py keeps fmpy's one native log
     // proxy pointing at a live Python logger (it once dangled and segfaulted the closed loop).

@@ -59,3 +59,6 @@ mod wind_tests;
 
 #[cfg(test)]
 mod nacelle_tests;
+
+#[cfg(test)]
+mod packed_tests;

@@ -65,7 +65,14 @@ pub struct RotorcraftModel {
     /// the next step when the step starts there ([`rk4_step_from`]; same result, one
     /// evaluation fewer).
     first_stage: Option<(BladeMode, Vec<f64>, Controls, Vec<f64>)>,
+    /// The warning that the declared states are not the model's was logged
+    /// ([`RotorcraftModel::model_state_of`]).
+    warned_state_mismatch: bool,
 }
+
+/// What a declared state variable (and its derivative) reads in a Co-Simulation instance
+/// whose model has no state of its name.
+pub const MISMATCH_VALUE: f64 = 0.0;
 
 impl RotorcraftModel {
     /// The model of `aircraft` with `n_v`: loaded from the FMU's resources/aircraft (or a file,
@@ -83,7 +90,7 @@ impl RotorcraftModel {
     /// error naming `nacelle_trim` if the angle is not 90 deg for an aircraft without
     /// tilting nacelles.
     pub(crate) fn configured_model(ctx: &Context, params: &Parameters) -> Result<Model, Failure> {
-        let mut model = Self::build_model(ctx, &params.aircraft, params.n_v())?;
+        let mut model = Self::build_model(ctx, params.aircraft_name(), params.n_v())?;
         if model.has_nacelles() {
             model
                 .set_nacelle(params.nacelle_trim)
@@ -93,7 +100,7 @@ impl RotorcraftModel {
                 "`nacelle_trim` = {:.3} deg: aircraft \"{}\" has no tilting nacelles (leave it \
                  at 90 deg)",
                 params.nacelle_trim.to_degrees(),
-                params.aircraft
+                params.aircraft_name()
             )));
         }
         Ok(model)
@@ -180,11 +187,15 @@ impl RotorcraftModel {
         StateVariable::of(vr, self.layout.as_ref()?.states.len())
     }
 
-    /// In Co-Simulation (any aircraft and N_V) the state variables exist only if the model has
-    /// the states of the description: else an error naming both.
-    fn check_state_names(&mut self, ctx: &Context) -> Result<(), Failure> {
+    /// The index in the model now of declared state `declared` (of the state list), or `None`
+    /// if the model has no state of its name. Model Exchange: the declared state itself (the
+    /// configuration was checked at initialization). Co-Simulation takes any aircraft and N_V:
+    /// when its model has other states than the declared ones, a declared state of a name the
+    /// model has reads that state, the others read 0 ([`MISMATCH_VALUE`]); the first such read
+    /// logs a warning naming both configurations (once per instance).
+    fn model_state_of(&mut self, ctx: &Context, declared: usize) -> Result<Option<usize>, Failure> {
         if ctx.is_model_exchange() {
-            return Ok(()); // checked at initialization
+            return Ok(Some(declared));
         }
         if ctx.initializing() {
             self.initial(ctx)?;
@@ -202,8 +213,30 @@ impl RotorcraftModel {
             .layout
             .as_ref()
             .expect("state variables come from the layout");
-        model_exchange::check(layout, model, &self.params.aircraft, model.mode.n_v())
-            .map_err(Failure::error)
+        let n_v = model.mode.n_v();
+        if model_exchange::check(layout, model, self.params.aircraft_name(), n_v).is_ok() {
+            return Ok(Some(declared));
+        }
+        let name = &layout.states[declared].name;
+        let index = model.state_names().iter().position(|n| n == name);
+        if !self.warned_state_mismatch {
+            self.warned_state_mismatch = true;
+            ctx.logger.status(
+                Status::Warning,
+                &format!(
+                    "the declared state variables state.* and der(state.*) are those of aircraft \
+                     \"{}\" with N_V = {}; this Co-Simulation instance flies aircraft \"{}\" with \
+                     N_V = {n_v}: a declared state this model has by name reads its value, the \
+                     others read {MISMATCH_VALUE} (`cargo xtask fmu --aircraft {} --n-v {n_v}` \
+                     builds an FMU whose state variables are its own)",
+                    layout.aircraft,
+                    layout.n_v,
+                    self.params.aircraft_name(),
+                    self.params.aircraft_name()
+                ),
+            );
+        }
+        Ok(index)
     }
 
     /// The continuous states now and, if asked, their derivatives: in initialization mode at the
@@ -256,7 +289,7 @@ impl RotorcraftModel {
             return Err(Failure::error(format!(
                 "input `d_nacelle` is {d_nacelle}: aircraft \"{}\" has no tilting nacelles (it \
                  must stay 0)",
-                self.params.aircraft
+                self.params.aircraft_name()
             )));
         }
         Ok(())
@@ -280,7 +313,7 @@ impl RotorcraftModel {
                 return Err(Failure::error(format!(
                     "input `d_nacelle` = {v}: aircraft \"{}\" has no tilting nacelles (it must \
                      stay 0)",
-                    self.params.aircraft
+                    self.params.aircraft_name()
                 )));
             }
         }
@@ -359,10 +392,12 @@ impl FmuModel for RotorcraftModel {
     type Snapshot = RotorcraftSnapshot;
     type Saved = (Parameters, [f64; N_INPUTS]);
 
+    /// The parameters start at the packed description's starts ([`Parameters::packed`]).
     fn new(ctx: &Context) -> RotorcraftModel {
+        let layout = ctx.resources.as_deref().and_then(|d| read_layout(d).ok());
         RotorcraftModel {
-            layout: ctx.resources.as_deref().and_then(|d| read_layout(d).ok()),
-            params: Parameters::default(),
+            params: Parameters::packed(layout.as_ref()),
+            layout,
             inputs: [0.0; N_INPUTS],
             initial: None,
             run: None,
@@ -370,6 +405,7 @@ impl FmuModel for RotorcraftModel {
             trim_residual: 0.0,
             outputs: None,
             first_stage: None,
+            warned_state_mismatch: false,
         }
     }
 
@@ -406,11 +442,13 @@ impl FmuModel for RotorcraftModel {
 
     fn get(&mut self, ctx: &mut Context, vr: u32) -> Result<Value, Failure> {
         if let Some(v) = self.state_variable(vr) {
-            self.check_state_names(ctx)?;
+            let (StateVariable::State(declared) | StateVariable::Derivative(declared)) = v;
+            let index = self.model_state_of(ctx, declared)?;
             let (x, x_dot) = self.continuous_now(ctx, matches!(v, StateVariable::Derivative(_)))?;
-            return Ok(Value::Real(match v {
-                StateVariable::State(i) => x[i],
-                StateVariable::Derivative(i) => x_dot.expect("asked for")[i],
+            return Ok(Value::Real(match (v, index) {
+                (_, None) => MISMATCH_VALUE,
+                (StateVariable::State(_), Some(i)) => x[i],
+                (StateVariable::Derivative(_), Some(i)) => x_dot.expect("asked for")[i],
             }));
         }
         let var = variable(vr).ok_or_else(|| unknown_vr(vr))?;
@@ -541,7 +579,7 @@ impl FmuModel for RotorcraftModel {
         let model = Self::configured_model(ctx, &self.params)?;
         self.check_nacelle_input_for(&model)?;
         if let (true, Some(layout)) = (ctx.is_model_exchange(), &self.layout) {
-            model_exchange::check(layout, &model, &self.params.aircraft, self.params.n_v())?;
+            model_exchange::check(layout, &model, self.params.aircraft_name(), self.params.n_v())?;
         }
         Ok(())
     }

@@ -59,6 +59,7 @@ fmu_names! {
         BetaTrim => "beta_trim", Real;
         StepSizeInternal => "step_size_internal", Real;
         NacelleTrim => "nacelle_trim", Real;
+        AircraftType => "aircraft_type", Integer;
     }
 
     /// The inputs: increments added to the trimmed controls, rad, the wind velocity in earth

@@ -1,16 +1,30 @@
 //! The parameter values of an instance: start values from the model description, typed access
 //! by [`Parameter`], and the checks a value must pass to be set.
+//!
+//! The starts an instance begins with are those of the description packed in its FMU
+//! ([`Parameters::packed`]): `cargo xtask fmu --aircraft NAME --n-v K` writes NAME and K as the
+//! starts of `aircraft` and `N_V` into both packed descriptions and into the FMU's state list
+//! `resources/model_exchange.json` ([`super::model_exchange::Layout`]), which the instance reads
+//! at instantiation. Every other start is the same in every build: that of
+//! `modelDescription/modelDescription.xml`, compiled in by build.rs ([`Parameters::default`]).
+//! Why the resources and not the binary: one library serves every packed configuration (no
+//! rebuild per FMU), and the resource location is what FMI gives an FMU to find its own files
+//! (the unzipped `modelDescription.xml` next to it is not guaranteed).
 
+use super::model_exchange::Layout;
 use super::names::Parameter;
 use super::variables::Variable;
 pub use crate::fmi::core::value::Value;
+use crate::physics::config::BUILTIN_AIRCRAFT;
 use crate::physics::model::NACELLE_RANGE;
 
 /// Every parameter of the FMU, in SI units.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Parameters {
-    /// Built-in aircraft name or path of a TOML file.
+    /// Built-in aircraft name or path of a TOML file: the aircraft when `aircraft_type` is 0.
     pub aircraft: String,
+    /// 0 = custom (the aircraft `aircraft` names), k = 1.. the k-th of [`BUILTIN_AIRCRAFT`].
+    pub aircraft_type: i32,
     /// 0 = real blades, else the number of virtual blades.
     pub n_v: i32,
     /// Trim at initialization.
@@ -37,6 +51,7 @@ impl Default for Parameters {
     fn default() -> Parameters {
         let mut p = Parameters {
             aircraft: String::new(),
+            aircraft_type: 0,
             n_v: 0,
             trim: false,
             v_trim: 0.0,
@@ -66,6 +81,22 @@ impl Default for Parameters {
 }
 
 impl Parameters {
+    /// The starts of the packed description: [`Parameters::default`] with the `aircraft` and
+    /// `N_V` the FMU was packed for (its state list's), or the compile-time starts when the
+    /// instance has no state list (no resources).
+    pub fn packed(layout: Option<&Layout>) -> Parameters {
+        let mut p = Parameters::default();
+        if let Some(l) = layout {
+            if !l.aircraft.trim().is_empty() {
+                p.aircraft = l.aircraft.clone();
+            }
+            if let Ok(n_v) = i32::try_from(l.n_v) {
+                p.n_v = n_v;
+            }
+        }
+        p
+    }
+
     /// The value of a parameter.
     pub fn get(&self, parameter: Parameter) -> Value {
         match parameter {
@@ -79,6 +110,7 @@ impl Parameters {
             Parameter::BetaTrim => Value::Real(self.beta_trim),
             Parameter::StepSizeInternal => Value::Real(self.step_size_internal),
             Parameter::NacelleTrim => Value::Real(self.nacelle_trim),
+            Parameter::AircraftType => Value::Integer(self.aircraft_type),
         }
     }
 
@@ -144,9 +176,33 @@ impl Parameters {
                 }
                 self.nacelle_trim = v;
             }
+            (Parameter::AircraftType, Value::Integer(k)) => {
+                if !(0..=BUILTIN_AIRCRAFT.len() as i32).contains(&k) {
+                    let choices: Vec<String> = BUILTIN_AIRCRAFT
+                        .iter()
+                        .enumerate()
+                        .map(|(i, a)| format!("{} = {a}", i + 1))
+                        .collect();
+                    return Err(format!(
+                        "`aircraft_type` must be 0 (custom: the String parameter `aircraft`) or \
+                         {}, got {k}",
+                        choices.join(", ")
+                    ));
+                }
+                self.aircraft_type = k;
+            }
             (p, v) => unreachable!("type checked above: {p:?} = {v:?}"),
         }
         Ok(())
+    }
+
+    /// The aircraft to fly: the built-in one `aircraft_type` selects, or for 0 (custom) the
+    /// one `aircraft` names.
+    pub fn aircraft_name(&self) -> &str {
+        match usize::try_from(self.aircraft_type) {
+            Ok(k @ 1..) => BUILTIN_AIRCRAFT[k - 1],
+            _ => &self.aircraft,
+        }
     }
 
     /// N_V as a count (checked non-negative by [`Parameters::set`]).
@@ -173,6 +229,32 @@ mod tests {
     }
 
     #[test]
+    fn aircraft_type_selects_a_built_in_aircraft_over_the_string() {
+        let mut p = Parameters::default();
+        p.set(Parameter::Aircraft, Value::String("my.toml".into()))
+            .unwrap();
+        assert_eq!(p.aircraft_name(), "my.toml", "0 = custom");
+        for (k, name) in BUILTIN_AIRCRAFT.iter().enumerate() {
+            p.set(Parameter::AircraftType, Value::Integer(k as i32 + 1))
+                .unwrap();
+            assert_eq!(p.aircraft_name(), *name);
+        }
+    }
+
+    #[test]
+    fn the_packed_starts_are_those_of_the_state_list() {
+        let layout = Layout {
+            aircraft: "aw09".into(),
+            n_v: 0,
+            states: Vec::new(),
+        };
+        let p = Parameters::packed(Some(&layout));
+        assert_eq!((p.aircraft.as_str(), p.n_v), ("aw09", 0));
+        assert_eq!(p.v_trim, Parameters::default().v_trim, "the other starts");
+        assert_eq!(Parameters::packed(None), Parameters::default());
+    }
+
+    #[test]
     fn bad_values_are_rejected_naming_the_parameter() {
         let mut p = Parameters::default();
         let e = p.set(Parameter::VTrim, Value::Real(f64::NAN)).unwrap_err();
@@ -189,6 +271,13 @@ mod tests {
             .set(Parameter::Aircraft, Value::String(" ".into()))
             .unwrap_err();
         assert!(e.contains("aircraft"), "{e}");
+        let e = p
+            .set(Parameter::AircraftType, Value::Integer(4))
+            .unwrap_err();
+        assert!(
+            e.contains("`aircraft_type` must be 0") && e.contains("3 = xv15") && e.contains("got 4"),
+            "{e}"
+        );
         assert_eq!(p, Parameters::default(), "nothing changed");
         p.set(Parameter::HTrim, Value::Real(300.0)).unwrap();
         assert_eq!(p.get(Parameter::HTrim), Value::Real(300.0));

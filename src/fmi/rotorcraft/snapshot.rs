@@ -17,8 +17,9 @@ use crate::physics::rotor::mbc::BladeMode;
 /// Format version of the serialized state; bump it when the layout changes (2: the CRC-32
 /// trailer; 3: the three wind inputs after the four control increments; 4: the core's fields
 /// time, last successful time and terminated before the model's, the FMI core split; 5: the
-/// parameter nacelle_trim, the input d_nacelle and the run's nacelle angle).
-pub const FORMAT_VERSION: u32 = 5;
+/// parameter nacelle_trim, the input d_nacelle and the run's nacelle angle; 6: the parameter
+/// aircraft_type).
+pub const FORMAT_VERSION: u32 = 6;
 
 /// The running part of a state: after initialization.
 #[derive(Debug, Clone, PartialEq)]
@@ -153,7 +154,7 @@ impl RotorcraftModel {
                 let same_aircraft = self
                     .run
                     .as_ref()
-                    .filter(|_| self.params.aircraft == snap.params.aircraft);
+                    .filter(|_| self.params.aircraft_name() == snap.params.aircraft_name());
                 let model = match same_aircraft {
                     Some(current) => {
                         let mut m = current.model.clone();
@@ -163,7 +164,7 @@ impl RotorcraftModel {
                         }
                         m
                     }
-                    None => Self::build_model(ctx, &snap.params.aircraft, n_v)
+                    None => Self::build_model(ctx, snap.params.aircraft_name(), n_v)
                         .map_err(|f| Failure::error(format!("the FMU state: {}", f.message)))?,
                 };
                 let mut model = model;
@@ -176,7 +177,7 @@ impl RotorcraftModel {
                     return Err(Failure::error(format!(
                         "the FMU state holds {} states, but aircraft \"{}\" has {}",
                         r.x.len(),
-                        snap.params.aircraft,
+                        snap.params.aircraft_name(),
                         model.n_states()
                     )));
                 }

@@ -1,0 +1,101 @@
+//! The packed configuration: an instance starts at the starts of the description packed in its
+//! FMU (the state list's aircraft and N_V), and a Co-Simulation instance of another aircraft or
+//! N_V reads every declared state variable without an error.
+
+use super::tests::real;
+use super::Instance;
+use crate::fmi::core::logger::tests::{recording, Recorded};
+use crate::fmi::core::logger::Status;
+use crate::fmi::rotorcraft::model::MISMATCH_VALUE;
+use crate::fmi::rotorcraft::model_exchange::{layout, layout_json, DERIVATIVE_VR0, LAYOUT_FILE, STATE_VR0};
+use crate::fmi::rotorcraft::variables::*;
+use crate::physics::model::Model;
+
+/// A resources directory whose state list is that of `aircraft` with `n_v`; removed on drop.
+struct Resources(std::path::PathBuf);
+
+impl Resources {
+    fn packed_for(aircraft: &str, n_v: usize) -> Resources {
+        let dir = std::env::temp_dir().join(format!(
+            "rotorcraft-packed-{aircraft}-{n_v}-{}-{:?}",
+            std::process::id(),
+            std::thread::current().id()
+        ));
+        std::fs::create_dir_all(&dir).unwrap();
+        let model = Model::load(aircraft, n_v).unwrap();
+        std::fs::write(
+            dir.join(LAYOUT_FILE),
+            layout_json(&layout(&model, aircraft, n_v)),
+        )
+        .unwrap();
+        Resources(dir)
+    }
+
+    fn instance(&self) -> (Instance, Recorded) {
+        let (logger, log) = recording(false);
+        (Instance::new("packed", Some(self.0.clone()), logger), log)
+    }
+}
+
+impl Drop for Resources {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+#[test]
+fn an_instance_starts_at_the_packed_aircraft_and_n_v() {
+    let resources = Resources::packed_for("aw09", 0);
+    let (mut i, _log) = resources.instance();
+    let mut aircraft = [String::new()];
+    assert_eq!(i.get_string(&[VR_AIRCRAFT], &mut aircraft), Status::Ok);
+    let mut n_v = [-1];
+    assert_eq!(i.get_integer(&[VR_N_V], &mut n_v), Status::Ok);
+    assert_eq!((aircraft[0].as_str(), n_v[0]), ("aw09", 0));
+    // Reset returns to the packed starts, not the compile-time ones.
+    assert_eq!(i.set_integer(&[VR_N_V], &[12]), Status::Ok);
+    assert_eq!(i.reset(), Status::Ok);
+    assert_eq!(i.get_integer(&[VR_N_V], &mut n_v), Status::Ok);
+    assert_eq!(n_v[0], 0);
+}
+
+#[test]
+fn every_declared_state_reads_in_a_co_simulation_of_another_configuration() {
+    // Declared: bo105 with N_V = 8; flown: bo105 with N_V = 10 (the body and inflow states
+    // share their names, the virtual-blade coordinates do not all).
+    let resources = Resources::packed_for("bo105", 8);
+    let declared = Model::load("bo105", 8).unwrap().state_names();
+    let flown = Model::load("bo105", 10).unwrap().state_names();
+    let (mut i, log) = resources.instance();
+    assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
+    assert_eq!(i.set_integer(&[VR_N_V], &[10]), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    let n = declared.len() as u32;
+    let all: Vec<u32> = (STATE_VR0..STATE_VR0 + n)
+        .chain(DERIVATIVE_VR0..DERIVATIVE_VR0 + n)
+        .collect();
+    let mut v = vec![f64::NAN; all.len()];
+    assert_eq!(i.get_real(&all, &mut v), Status::Ok, "initialization mode");
+    assert!(i.exit_initialization_mode() <= Status::Warning);
+    assert_eq!(i.do_step(0.0, 0.01), Status::Ok);
+    assert_eq!(i.get_real(&all, &mut v), Status::Ok, "after a step");
+    assert!(v.iter().all(|x| x.is_finite()));
+    assert_eq!(v[0], real(&mut i, VR_U), "state.u is the model's u");
+    for (k, name) in declared.iter().enumerate() {
+        if !flown.contains(name) {
+            assert_eq!(v[k], MISMATCH_VALUE, "{name}");
+        }
+    }
+    let warnings: Vec<String> = log
+        .borrow()
+        .iter()
+        .filter(|m| m.0 == Status::Warning)
+        .map(|m| m.2.clone())
+        .collect();
+    assert_eq!(warnings.len(), 1, "one warning per instance: {warnings:?}");
+    assert!(
+        warnings[0].contains("\"bo105\" with N_V = 8") && warnings[0].contains("N_V = 10"),
+        "{}",
+        warnings[0]
+    );
+}
