@@ -7,8 +7,9 @@
 //!   `target/venv` from the pinned `tests/fmu/requirements.txt` (reused while it is unchanged)
 //!   and runs the pytest suite `tests/fmu` against the packaged FMU.
 //!   After packing it unpacks the FMU to `target/fmu/unpacked` (the importer tests of
-//!   `tests/fmu_robustness.rs` load it from there) and runs valgrind memcheck over the C driver
-//!   `tests/valgrind/driver.c` (`valgrind`).
+//!   `tests/fmu_robustness.rs` load it from there), runs valgrind memcheck over the C driver
+//!   `tests/valgrind/driver.c` (`valgrind`) and installs the independent importers
+//!   (`importers`: fmi-sim, ecos's libtbb12) that `tests/fmu/test_importers.py` runs.
 //! - `fmu`: build the release cdylibs and write `target/fmu/Rotorcraft.fmu` (FMI 2.0) and
 //!   `target/fmu/Rotorcraft3.fmu` (FMI 3.0), and the closed-loop FMUs `Turbulence.fmu` and
 //!   `Autopilot.fmu` (FMI 2.0 Co-Simulation, `fmus/`).
@@ -37,6 +38,7 @@ mod control_fmus;
 mod cosim;
 mod fmi3_description;
 mod fmu;
+mod importers;
 mod model_exchange;
 mod paper;
 mod python;
@@ -57,6 +59,9 @@ commands:
                     also target/fmu/Turbulence.fmu and Autopilot.fmu (FMI 2.0 CS);
                     with --out DIR only the two rotorcraft FMUs, into DIR
   fmu-unpack        fmu, then unpack it to target/fmu/unpacked (for tests/fmu_robustness.rs)
+  importers         install the independent importers of tests/fmu/test_importers.py if
+                    missing: fmi-sim (cargo install into target/tools) and Debian's libtbb12
+                    for ecospy (apt-get, as root)
   valgrind          fmu-unpack, then valgrind memcheck over tests/valgrind/driver.c: 1,000
                     instantiate/trim/step/free cycles and a 60 s run
   paper             build the FMU and the CLI, run the virtual-blades study and write
@@ -84,6 +89,7 @@ const TEST_STEPS: &[Step] = &[
     ("FMU package", build_fmu),
     ("FMU unpack", robust::unpack),
     ("FMU valgrind memcheck", robust::valgrind),
+    ("independent importers", importers::ensure),
     ("FMU pytest suite", test_fmu),
     ("workspace tests", test_workspace),
 ];
@@ -114,6 +120,7 @@ fn main() -> ExitCode {
         Some("fmu") => fmu::MeTarget::from_args(&ctx.extra_args)
             .and_then(|t| fmu::package_for(&ctx, &t).map(|_| ())),
         Some("fmu-unpack") => run_steps(&ctx, &TEST_STEPS[1..3]),
+        Some("importers") => importers::ensure(&ctx),
         Some("valgrind") => run_steps(&ctx, &TEST_STEPS[1..4]),
         Some("paper") => paper::run_study(&ctx),
         Some("bench-fmu") => bench_fmu::run(&ctx),
@@ -258,11 +265,13 @@ fn test_fmu(ctx: &Ctx) -> Result<(), String> {
     )?;
     let cli = ctx.root.join("target").join("release").join("rotorcraft");
     let non_default = ctx.root.join(NON_DEFAULT_FMU_DIR).into_os_string();
+    let fmi_sim = importers::fmi_sim_path(ctx).into_os_string();
     let envs = [
         ("ROTORCRAFT_FMU", &fmu.into_os_string()),
         ("ROTORCRAFT_FMU3", &fmu3.into_os_string()),
         ("ROTORCRAFT_CLI", &cli.into_os_string()),
         ("ROTORCRAFT_FMU_NON_DEFAULT_DIR", &non_default),
+        ("ROTORCRAFT_FMI_SIM", &fmi_sim),
     ];
     // One process for the whole suite: tests/fmu/fmu_logging.py keeps fmpy's one native log
     // proxy pointing at a live Python logger (it once dangled and segfaulted the closed loop).

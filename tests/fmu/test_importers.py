@@ -1,0 +1,157 @@
+"""Independent importers against fmpy, installed by the project (`cargo xtask importers`, which
+`cargo xtask test` runs first):
+
+- fmi-sim (crates.io, the rust-fmi project's simulator; binary in $ROTORCRAFT_FMI_SIM):
+  every FMU of `target/fmu` in Co-Simulation, FMI 2.0 and 3.0, compared with fmpy's
+  `simulate_fmu`; the rotorcraft with every variable recorded (`--print-all`) in a
+  configuration other than the packed one; the rotorcraft in Model Exchange (fmi-sim's only
+  solver is forward Euler) compared with fmpy's Euler at the same step;
+- ecos (ecospy, PyPI): `ClosedLoop.ssp` as `xtask/cosim/system_files.py` writes it, compared
+  with the fmpy master (`xtask/cosim/fmpy_master.py`), the same Jacobi scheme.
+"""
+
+import csv
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "xtask" / "cosim"))
+import fmpy_master  # noqa: E402
+import loop_definition as loop  # noqa: E402
+import system_files  # noqa: E402
+
+FMI_SIM = Path(os.environ.get("ROTORCRAFT_FMI_SIM", ROOT / "target" / "tools" / "bin" / "fmi-sim"))
+FMU_DIR = Path(os.environ.get("ROTORCRAFT_FMU", ROOT / "target" / "fmu" / "Rotorcraft.fmu")).parent
+FMUS = ["Rotorcraft.fmu", "Rotorcraft3.fmu", "Autopilot.fmu", "Autopilot3.fmu",
+        "Turbulence.fmu", "Turbulence3.fmu"]
+
+
+@pytest.fixture(scope="module")
+def fmi_sim():
+    assert FMI_SIM.is_file(), (
+        f"{FMI_SIM} is missing: `cargo xtask importers` installs it (cargo install fmi-sim)")
+    return str(FMI_SIM)
+
+
+def run_fmi_sim(fmi_sim, fmu, interface, out, stop, step, interval, init=(), extra=()):
+    """fmi-sim's result as {column: samples}; a non-zero exit fails naming its stderr."""
+    args = [fmi_sim, "--model", str(fmu), "-o", str(out), *extra, interface,
+            "-f", repr(stop), "--step", repr(step), "--output-interval", repr(interval)]
+    for name, value in init:
+        args += ["--init-values", f"{name}={value}"]
+    p = subprocess.run(args, capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, f"{' '.join(args)}: exit {p.returncode}\n{p.stderr[-3000:]}"
+    with open(out, newline="") as f:
+        rows = list(csv.reader(f))
+    header = [h.strip() for h in rows[0]]
+    values = np.array([[float(x) if x.strip() not in ("true", "false") else float(x.strip() == "true")
+                        for x in r] for r in rows[1:] if r])
+    return {h: values[:, i] for i, h in enumerate(header)}
+
+
+def real_outputs(path):
+    md = read_model_description(str(path))
+    return [v.name for v in md.modelVariables
+            if v.causality == "output" and v.type in ("Real", "Float64")]
+
+
+def compare(got, want, names, label):
+    """The largest difference of the common samples over the outputs `names`; asserts the
+    same time grid."""
+    assert np.allclose(got["time"], want["time"], rtol=0, atol=1e-12), label
+    worst = 0.0
+    for name in names:
+        a, b = got[name], want[name]
+        scale = max(1.0, float(np.max(np.abs(b))))
+        worst = max(worst, float(np.max(np.abs(a - b))) / scale)
+    return worst
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_fmi_sim_runs_every_fmu_in_co_simulation_as_fmpy_does(fmi_sim, name, tmp_path):
+    fmu = FMU_DIR / name
+    assert fmu.is_file(), f"{fmu} is missing: run `cargo xtask fmu`"
+    stop, h = 0.5, 0.01
+    got = run_fmi_sim(fmi_sim, fmu, "co-simulation", tmp_path / "out.csv", stop, h, h)
+    outputs = real_outputs(fmu)
+    want = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=stop, step_size=h,
+                        output_interval=h, output=outputs)
+    n = min(len(got["time"]), len(want))
+    got = {k: v[:n] for k, v in got.items()}
+    want = {k: want[k][:n] for k in ["time"] + outputs}
+    worst = compare(got, want, outputs, name)
+    print(f"{name}: fmi-sim CS vs fmpy, {n} samples, largest relative difference {worst:.1e}")
+    assert worst <= 1e-12, (name, worst)
+
+
+@pytest.mark.parametrize("name", ["Rotorcraft.fmu", "Rotorcraft3.fmu"])
+def test_fmi_sim_records_every_variable_of_another_configuration(fmi_sim, name, tmp_path):
+    """The aw09 with real blades (the FMU declares the bo105's N_V = 10 states), chosen by the
+    Integer aircraft_type: every variable is sampled at every output point without an error."""
+    fmu = FMU_DIR / name
+    got = run_fmi_sim(fmi_sim, fmu, "co-simulation", tmp_path / "all.csv", 0.05, 0.01, 0.01,
+                      init=[("aircraft_type", 2), ("N_V", 0)], extra=["--print-all"])
+    md = read_model_description(str(fmu))
+    declared = {v.name for v in md.modelVariables} - {"time"}
+    assert declared <= set(got), sorted(declared - set(got))[:5]
+    want = simulate_fmu(str(fmu), stop_time=0.05, step_size=0.01, output_interval=0.01,
+                        start_values={"aircraft": "aw09", "N_V": 0}, output=["thrust"])
+    assert np.allclose(got["thrust"][: len(want)], want["thrust"], rtol=1e-12), "the aw09"
+
+
+@pytest.mark.parametrize("name", ["Rotorcraft.fmu", "Rotorcraft3.fmu"])
+def test_fmi_sim_runs_the_rotorcraft_in_model_exchange_as_fmpy_does(fmi_sim, name, tmp_path):
+    """Forward Euler at 1e-3 s over 0.2 s in both (fmi-sim has no other solver)."""
+    fmu = FMU_DIR / name
+    stop, h, interval = 0.2, 1e-3, 0.01
+    got = run_fmi_sim(fmi_sim, fmu, "model-exchange", tmp_path / "me.csv", stop, h, interval)
+    names = ["u", "w", "q", "theta", "thrust", "beta0"]
+    want = simulate_fmu(str(fmu), fmi_type="ModelExchange", solver="Euler", step_size=h,
+                        stop_time=stop, output_interval=interval, output=names)
+    common = [t for t in np.round(want["time"], 9) if t in set(np.round(got["time"], 9))]
+    assert len(common) >= 20, (got["time"][:5], want["time"][:5])
+    pick = lambda r, t: np.isin(np.round(r["time"], 9), common)  # noqa: E731
+    a = {k: v[pick(got, got["time"])] for k, v in got.items()}
+    b = {k: want[k][pick(want, want["time"])] for k in ["time"] + names}
+    worst = compare(a, b, names, name)
+    print(f"{name}: fmi-sim ME (Euler) vs fmpy Euler, largest relative difference {worst:.1e}")
+    assert worst <= 1e-9, (name, worst)
+
+
+def test_ecos_runs_the_ssp_as_written_as_the_fmpy_master_does(tmp_path):
+    from ecospy import EcosSimulation
+
+    fmus = fmpy_master.fmu_paths(FMU_DIR)
+    case = loop.Case(speed_kt=60.0, n_v=5, duration=2.0)
+    ssp = system_files.write_ssp(fmus, case, tmp_path / system_files.SSP_NAME)
+    # States only: ecos sets the inputs of the next step before the values are read here, so
+    # an output with direct feedthrough of the wind (V_T, alpha) reads the next step's.
+    names = ["phi", "theta", "q", "u", "h"]
+    steps = int(round(case.duration / case.step))
+    got = {n: [] for n in names}
+    with EcosSimulation(ssp_path=str(ssp), step_size=case.step) as sim:  # a str, not a Path
+        # ecos applies the ParameterSets of one name: every component's has this one.
+        sim.init(parameter_set=system_files.PARAMETER_SET)
+        assert sim.get_integer("rotorcraft::aircraft_type") == 2, "the bindings were applied"
+        assert sim.get_integer("rotorcraft::N_V") == 5
+        for _ in range(steps):
+            sim.step()
+            for n in names:
+                got[n].append(sim.get_real(f"rotorcraft::{n}"))
+        sim.terminate()
+    master = fmpy_master.Loop(fmus)
+    try:
+        ref = master.run(case)
+    finally:
+        master.close()
+    worst = max(float(np.max(np.abs(np.array(got[n]) - ref[f"rotorcraft.{n}"][1:])))
+                for n in names)
+    print(f"ecos vs the fmpy master, {steps} steps: largest difference {worst:.1e} (SI)")
+    assert worst <= 1e-12, worst  # measured: 0, bit for bit
