@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 from fmpy import read_model_description, simulate_fmu
+from fmutool_check import assert_fmutool_clean
 
 ROOT = Path(__file__).resolve().parents[2]
 NON_DEFAULT_DIR = Path(
@@ -51,6 +52,10 @@ def test_the_non_default_fmu_declares_the_aw09_with_real_blades(packed):
     md = read_model_description(packed)
     assert start_of(md, "aircraft") == "aw09"
     assert int(start_of(md, "N_V")) == 0
+
+
+def test_the_non_default_fmu_passes_fmutool(packed):
+    assert_fmutool_clean(packed, "3.0" if packed.endswith("3.fmu") else "2.0")
 
 
 def test_with_no_start_value_set_co_simulation_flies_the_declared_starts(

@@ -231,7 +231,10 @@ that divides the communication step within 5 deg of azimuth for real blades, wit
 (lambda_beta + 1) Omega dt &lt;= 0.85 for virtual blades). SI units inside; display units deg,
 deg/s, kt and ft.</p>
 <p>Built-in aircraft (<code>resources/aircraft</code>): {aircraft}. <code>aircraft</code> may also be
-the path of a TOML file in the same format.</p>
+the path of a TOML file in the same format. The Integer <code>aircraft_type</code> selects a
+built-in aircraft without a String parameter (1 = bo105, 2 = aw09, 3 = xv15; 0, the default:
+<code>aircraft</code> decides). With no start value set the FMU flies the starts of this
+description.</p>
 <h2>Use from fmpy</h2>
 <pre>
 import numpy as np

@@ -61,15 +61,20 @@ fn an_instance_starts_at_the_packed_aircraft_and_n_v() {
 
 #[test]
 fn every_declared_state_reads_in_a_co_simulation_of_another_configuration() {
-    // Declared: bo105 with N_V = 8; flown: bo105 with N_V = 10 (the body and inflow states
-    // share their names, the virtual-blade coordinates do not all).
-    let resources = Resources::packed_for("bo105", 8);
-    let declared = Model::load("bo105", 8).unwrap().state_names();
-    let flown = Model::load("bo105", 10).unwrap().state_names();
+    // Declared: bo105 with N_V = 10; flown: the xv15 with N_V = 10 (the body states share
+    // their names, the bo105's main-rotor states are not the tiltrotor's).
+    let resources = Resources::packed_for("bo105", 10);
+    let declared = Model::load("bo105", 10).unwrap().state_names();
+    let flown = Model::load("xv15", 10).unwrap().state_names();
+    assert!(declared.iter().any(|n| !flown.contains(n)), "some declared state is not flown");
     let (mut i, log) = resources.instance();
     assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
-    assert_eq!(i.set_integer(&[VR_N_V], &[10]), Status::Ok);
-    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(
+        i.set_integer(&[VR_AIRCRAFT_TYPE], &[3]),
+        Status::Ok,
+        "xv15 by aircraft_type"
+    );
+    assert_eq!(i.enter_initialization_mode(), Status::Ok, "{:?}", log.borrow());
     let n = declared.len() as u32;
     let all: Vec<u32> = (STATE_VR0..STATE_VR0 + n)
         .chain(DERIVATIVE_VR0..DERIVATIVE_VR0 + n)
@@ -94,7 +99,7 @@ fn every_declared_state_reads_in_a_co_simulation_of_another_configuration() {
         .collect();
     assert_eq!(warnings.len(), 1, "one warning per instance: {warnings:?}");
     assert!(
-        warnings[0].contains("\"bo105\" with N_V = 8") && warnings[0].contains("N_V = 10"),
+        warnings[0].contains("\"bo105\" with N_V = 10") && warnings[0].contains("\"xv15\""),
         "{}",
         warnings[0]
     );
