@@ -239,8 +239,8 @@ impl Vars {
                 .collect(),
             outputs: fmu.real_outputs(),
             // The Co-Simulation interface: without the generated Model Exchange states (local
-            // variables that exist only for the aircraft and N_V the FMU was generated for;
-            // tests/fmu/test_model_exchange.py covers them).
+            // variables of the packed aircraft and N_V; tests/fmu/test_model_exchange.py and
+            // test_every_variable.py cover them).
             all: fmu
                 .variables
                 .iter()

@@ -99,6 +99,12 @@ fn parameters_have_the_documented_variability_and_start() {
     assert_eq!(aircraft.variability, Variability::Fixed);
     assert_eq!(aircraft.start, Some("bo105"));
 
+    // A built-in aircraft without a String: 0 (custom) lets `aircraft` decide.
+    let aircraft_type = var("aircraft_type");
+    assert_eq!(aircraft_type.kind, Integer);
+    assert_eq!(aircraft_type.variability, Variability::Fixed);
+    assert_eq!(aircraft_type.start, Some("0"));
+
     let trim = var("trim");
     assert_eq!(trim.variability, Variability::Fixed);
     assert_eq!(trim.start, Some("true"));
