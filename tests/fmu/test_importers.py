@@ -41,7 +41,10 @@ def fmi_sim():
 
 
 def run_fmi_sim(fmi_sim, fmu, interface, out, stop, step, interval, init=(), extra=()):
-    """fmi-sim's result as {column: samples}; a non-zero exit fails naming its stderr."""
+    """fmi-sim's result as {column: samples} (String variables as lists of str); a non-zero
+    exit fails naming its stderr."""
+    strings = {v.name for v in read_model_description(str(fmu)).modelVariables
+               if v.type == "String"}
     args = [fmi_sim, "--model", str(fmu), "-o", str(out), *extra, interface,
             "-f", repr(stop), "--step", repr(step), "--output-interval", repr(interval)]
     for name, value in init:
@@ -49,11 +52,13 @@ def run_fmi_sim(fmi_sim, fmu, interface, out, stop, step, interval, init=(), ext
     p = subprocess.run(args, capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, f"{' '.join(args)}: exit {p.returncode}\n{p.stderr[-3000:]}"
     with open(out, newline="") as f:
-        rows = list(csv.reader(f))
-    header = [h.strip() for h in rows[0]]
-    values = np.array([[float(x) if x.strip() not in ("true", "false") else float(x.strip() == "true")
-                        for x in r] for r in rows[1:] if r])
-    return {h: values[:, i] for i, h in enumerate(header)}
+        rows = [r for r in csv.reader(f) if r]
+    columns = {}
+    for i, name in enumerate(h.strip() for h in rows[0]):
+        cells = [r[i].strip() for r in rows[1:]]
+        columns[name] = cells if name in strings else np.array(
+            [float(c == "true") if c in ("true", "false") else float(c) for c in cells])
+    return columns
 
 
 def real_outputs(path):

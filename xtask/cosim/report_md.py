@@ -221,7 +221,7 @@ def _systems_section(d):
         lines[-1] += f" With the bindings passed as its parameter set it runs ({bound['rows']} rows)."
     else:
         lines[-1] += (" With the bindings passed as its parameter set it fails: "
-                      f"`{bound['error']}` (no String parameters: the aircraft cannot be set)."
+                      f"`{bound['error']}` (docs/importers.md: what fmpy does with the file)."
                       " So fmpy's SSP master does not run this loop; the script master above"
                       " and libcosim do.")
     lines.append("")

@@ -9,6 +9,7 @@
 //!   Debian's `libtbb12` (libtbb.so.12), installed with apt-get when it is missing and we are
 //!   root, else an error saying what to install.
 
+use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
@@ -104,7 +105,7 @@ fn ensure_tbb(ctx: &Ctx) -> Result<(), String> {
     if !is_root() || Command::new("apt-get").arg("--version").output().is_err() {
         return Err(missing);
     }
-    let apt = "apt-get".into();
+    let apt = OsString::from("apt-get");
     let install = ["install", "-y", "--no-install-recommends", TBB_PACKAGE];
     if run(ctx, &apt, &install).is_err() {
         // A fresh machine may have no package lists yet.

@@ -2,12 +2,12 @@
 //! FMU (the state list's aircraft and N_V), and a Co-Simulation instance of another aircraft or
 //! N_V reads every declared state variable without an error.
 
-use super::tests::real;
+use super::tests::{real, resources_packed_for};
 use super::Instance;
 use crate::fmi::core::logger::tests::{recording, Recorded};
 use crate::fmi::core::logger::Status;
 use crate::fmi::rotorcraft::model::MISMATCH_VALUE;
-use crate::fmi::rotorcraft::model_exchange::{layout, layout_json, DERIVATIVE_VR0, LAYOUT_FILE, STATE_VR0};
+use crate::fmi::rotorcraft::model_exchange::{DERIVATIVE_VR0, STATE_VR0};
 use crate::fmi::rotorcraft::variables::*;
 use crate::physics::model::Model;
 
@@ -16,19 +16,7 @@ struct Resources(std::path::PathBuf);
 
 impl Resources {
     fn packed_for(aircraft: &str, n_v: usize) -> Resources {
-        let dir = std::env::temp_dir().join(format!(
-            "rotorcraft-packed-{aircraft}-{n_v}-{}-{:?}",
-            std::process::id(),
-            std::thread::current().id()
-        ));
-        std::fs::create_dir_all(&dir).unwrap();
-        let model = Model::load(aircraft, n_v).unwrap();
-        std::fs::write(
-            dir.join(LAYOUT_FILE),
-            layout_json(&layout(&model, aircraft, n_v)),
-        )
-        .unwrap();
-        Resources(dir)
+        Resources(resources_packed_for("packed", aircraft, n_v))
     }
 
     fn instance(&self) -> (Instance, Recorded) {

@@ -711,12 +711,12 @@ fn an_fmi3_instance_names_fmi3_functions_and_serves_time() {
     assert_eq!(j.get_real(&[TIME_VALUE_REFERENCE], &mut v), Status::Error);
 }
 
-/// A Model Exchange instance whose state list (resources/model_exchange.json) is the model of
-/// `aircraft` with `n_v`, in Continuous-Time Mode at the 60 kt trim.
-fn model_exchange(aircraft: &str, n_v: usize) -> (Instance, Log, std::path::PathBuf) {
+/// A new directory like the resources of an FMU packed for `aircraft` with `n_v`: its state
+/// list `model_exchange.json` (the caller removes it; `tag` and the thread keep tests apart).
+pub(super) fn resources_packed_for(tag: &str, aircraft: &str, n_v: usize) -> std::path::PathBuf {
     use crate::fmi::rotorcraft::model_exchange::{layout, layout_json, LAYOUT_FILE};
     let dir = std::env::temp_dir().join(format!(
-        "rotorcraft-me-{aircraft}-{n_v}-{}-{:?}",
+        "rotorcraft-{tag}-{aircraft}-{n_v}-{}-{:?}",
         std::process::id(),
         std::thread::current().id()
     ));
@@ -727,6 +727,13 @@ fn model_exchange(aircraft: &str, n_v: usize) -> (Instance, Log, std::path::Path
         layout_json(&layout(&model, aircraft, n_v)),
     )
     .unwrap();
+    dir
+}
+
+/// A Model Exchange instance whose state list (resources/model_exchange.json) is the model of
+/// `aircraft` with `n_v`, in Continuous-Time Mode at the 60 kt trim.
+fn model_exchange(aircraft: &str, n_v: usize) -> (Instance, Log, std::path::PathBuf) {
+    let dir = resources_packed_for("me", aircraft, n_v);
     let (logger, log) = recording(false);
     let mut i = Instance::new("me", Some(dir.clone()), logger)
         .into_model_exchange()
