@@ -579,7 +579,12 @@ impl FmuModel for RotorcraftModel {
         let model = Self::configured_model(ctx, &self.params)?;
         self.check_nacelle_input_for(&model)?;
         if let (true, Some(layout)) = (ctx.is_model_exchange(), &self.layout) {
-            model_exchange::check(layout, &model, self.params.aircraft_name(), self.params.n_v())?;
+            model_exchange::check(
+                layout,
+                &model,
+                self.params.aircraft_name(),
+                self.params.n_v(),
+            )?;
         }
         Ok(())
     }

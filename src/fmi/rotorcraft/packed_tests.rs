@@ -54,7 +54,10 @@ fn every_declared_state_reads_in_a_co_simulation_of_another_configuration() {
     let resources = Resources::packed_for("bo105", 10);
     let declared = Model::load("bo105", 10).unwrap().state_names();
     let flown = Model::load("xv15", 10).unwrap().state_names();
-    assert!(declared.iter().any(|n| !flown.contains(n)), "some declared state is not flown");
+    assert!(
+        declared.iter().any(|n| !flown.contains(n)),
+        "some declared state is not flown"
+    );
     let (mut i, log) = resources.instance();
     assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
     assert_eq!(
@@ -62,7 +65,12 @@ fn every_declared_state_reads_in_a_co_simulation_of_another_configuration() {
         Status::Ok,
         "xv15 by aircraft_type"
     );
-    assert_eq!(i.enter_initialization_mode(), Status::Ok, "{:?}", log.borrow());
+    assert_eq!(
+        i.enter_initialization_mode(),
+        Status::Ok,
+        "{:?}",
+        log.borrow()
+    );
     let n = declared.len() as u32;
     let all: Vec<u32> = (STATE_VR0..STATE_VR0 + n)
         .chain(DERIVATIVE_VR0..DERIVATIVE_VR0 + n)

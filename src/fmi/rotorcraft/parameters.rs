@@ -199,10 +199,11 @@ impl Parameters {
     /// The aircraft to fly: the built-in one `aircraft_type` selects, or for 0 (custom) the
     /// one `aircraft` names.
     pub fn aircraft_name(&self) -> &str {
-        match usize::try_from(self.aircraft_type) {
-            Ok(k @ 1..) => BUILTIN_AIRCRAFT[k - 1],
-            _ => &self.aircraft,
-        }
+        let built_in = usize::try_from(self.aircraft_type)
+            .ok()
+            .and_then(|k| k.checked_sub(1))
+            .and_then(|i| BUILTIN_AIRCRAFT.get(i));
+        built_in.copied().unwrap_or(&self.aircraft)
     }
 
     /// N_V as a count (checked non-negative by [`Parameters::set`]).
@@ -275,7 +276,9 @@ mod tests {
             .set(Parameter::AircraftType, Value::Integer(4))
             .unwrap_err();
         assert!(
-            e.contains("`aircraft_type` must be 0") && e.contains("3 = xv15") && e.contains("got 4"),
+            e.contains("`aircraft_type` must be 0")
+                && e.contains("3 = xv15")
+                && e.contains("got 4"),
             "{e}"
         );
         assert_eq!(p, Parameters::default(), "nothing changed");
