@@ -31,20 +31,26 @@ impl Drop for Resources {
     }
 }
 
-#[test]
-fn an_instance_starts_at_the_packed_aircraft_and_n_v() {
-    let resources = Resources::packed_for("aw09", 0);
-    let (mut i, _log) = resources.instance();
+/// The aircraft and N_V of an instance in initialization mode (FMI 2.0 has no getters before).
+fn flown(i: &mut Instance) -> (String, i32) {
+    assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
     let mut aircraft = [String::new()];
     assert_eq!(i.get_string(&[VR_AIRCRAFT], &mut aircraft), Status::Ok);
     let mut n_v = [-1];
     assert_eq!(i.get_integer(&[VR_N_V], &mut n_v), Status::Ok);
-    assert_eq!((aircraft[0].as_str(), n_v[0]), ("aw09", 0));
+    (aircraft[0].clone(), n_v[0])
+}
+
+#[test]
+fn an_instance_starts_at_the_packed_aircraft_and_n_v() {
+    let resources = Resources::packed_for("aw09", 0);
+    let (mut i, log) = resources.instance();
+    assert_eq!(flown(&mut i), ("aw09".to_string(), 0), "{:?}", log.borrow());
     // Reset returns to the packed starts, not the compile-time ones.
     assert_eq!(i.set_integer(&[VR_N_V], &[12]), Status::Ok);
     assert_eq!(i.reset(), Status::Ok);
-    assert_eq!(i.get_integer(&[VR_N_V], &mut n_v), Status::Ok);
-    assert_eq!(n_v[0], 0);
+    assert_eq!(flown(&mut i), ("aw09".to_string(), 0));
 }
 
 #[test]
