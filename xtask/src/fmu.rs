@@ -657,6 +657,18 @@ mod tests {
     }
 
     #[test]
+    fn the_arguments_choose_the_states_and_the_directory() {
+        let args = |a: &[&str]| a.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let t = MeTarget::from_args(&args(&["--aircraft", "aw09", "--n-v", "0", "--out", "d"]))
+            .unwrap();
+        assert_eq!((t.aircraft.as_str(), t.n_v), ("aw09", 0));
+        assert_eq!(t.out_dir, Some(PathBuf::from("d")));
+        assert_eq!(MeTarget::from_args(&[]).unwrap().out_dir, None);
+        let e = MeTarget::from_args(&args(&["--out"])).unwrap_err();
+        assert!(e.contains("--out needs a value"), "{e}");
+    }
+
+    #[test]
     fn the_zip_is_deflated_without_zip64() {
         let dir = std::env::temp_dir().join(format!("xtask-zip-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
