@@ -91,7 +91,9 @@ pub fn with_model_exchange(xml: &str, states: &[State], built_for: &str) -> Resu
                 (
                     "description",
                     format!(
-                        "Continuous state {} of the model ({built_for}), SI units",
+                        "Continuous state {} of the model ({built_for}), SI units; in a \
+                         Co-Simulation of another aircraft or N_V: that model's state of this \
+                         name, or 0 if it has none",
                         s.name
                     ),
                 ),
