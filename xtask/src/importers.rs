@@ -4,7 +4,8 @@
 //!
 //! - fmi-sim [`FMI_SIM_VERSION`] (crates.io, the rust-fmi project's FMI 2.0/3.0 simulator):
 //!   `cargo install --locked --root target/tools`, so `target/tools/bin/fmi-sim`, kept while it
-//!   reports that version;
+//!   reports that version; its build needs libclang (bindgen), Debian's libclang1-14 and
+//!   libclang-common-14-dev, installed like libtbb12 below;
 //! - ecos: ecospy is pinned in `tests/fmu/requirements.txt` (the venv); its library needs
 //!   Debian's `libtbb12` (libtbb.so.12), installed with apt-get when it is missing and we are
 //!   root, else an error saying what to install.
@@ -22,6 +23,8 @@ pub const FMI_SIM_VERSION: &str = "0.7.0";
 /// The Debian package with the TBB runtime ecos links to, and the library it provides.
 const TBB_PACKAGE: &str = "libtbb12";
 const TBB_LIBRARY: &str = "libtbb.so.12";
+/// Debian 12's libclang and clang's own headers (stddef.h), for bindgen in fmi-sim's build.
+const CLANG_PACKAGES: &[&str] = &["libclang1-14", "libclang-common-14-dev"];
 
 /// Where `cargo install` puts the tools: `target/tools`.
 fn tools_root(ctx: &Ctx) -> PathBuf {
@@ -39,15 +42,28 @@ pub fn ensure(ctx: &Ctx) -> Result<(), String> {
     ensure_tbb(ctx)
 }
 
-/// The version line of the installed fmi-sim, if it runs.
+/// The version line of the installed fmi-sim, if it runs. fmi-sim 0.7.0 prints it as
+/// "Error: fmi-sim 0.7.0" on stderr and exits 1 (its main returns clap's version display as
+/// an error), so the line is looked for in either stream, whatever the exit status.
 fn installed_fmi_sim(ctx: &Ctx) -> Option<String> {
     let out = Command::new(fmi_sim_path(ctx))
         .arg("--version")
         .output()
         .ok()?;
-    out.status
-        .success()
-        .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
+    let text = String::from_utf8_lossy(&out.stdout) + String::from_utf8_lossy(&out.stderr);
+    version_line(&text)
+}
+
+/// "fmi-sim X" from the output of `fmi-sim --version`.
+fn version_line(text: &str) -> Option<String> {
+    text.lines()
+        .find_map(|l| {
+            l.trim()
+                .trim_start_matches("Error:")
+                .trim()
+                .strip_prefix("fmi-sim ")
+        })
+        .map(|v| format!("fmi-sim {v}"))
 }
 
 fn ensure_fmi_sim(ctx: &Ctx) -> Result<(), String> {
@@ -56,13 +72,28 @@ fn ensure_fmi_sim(ctx: &Ctx) -> Result<(), String> {
         eprintln!("xtask: reusing {} ({wanted})", fmi_sim_path(ctx).display());
         return Ok(());
     }
+    // fmi-sim's fmi-sys generates its FMI bindings with bindgen, which loads libclang.
+    ensure_debian_library(ctx, "libclang", CLANG_PACKAGES, "fmi-sim's build (bindgen)")?;
     let root = tools_root(ctx).to_string_lossy().into_owned();
+    // The build directory is kept (target/tools/build): an interrupted or repeated install
+    // reuses what was compiled.
+    let build = tools_root(ctx).join("build").to_string_lossy().into_owned();
     let krate = format!("fmi-sim@{FMI_SIM_VERSION}");
+    eprintln!("xtask: building fmi-sim {FMI_SIM_VERSION} (arrow among its dependencies: minutes)");
     let started = Instant::now();
     run(
         ctx,
         &ctx.cargo,
-        &["install", "--locked", "--force", "--root", &root, &krate],
+        &[
+            "install",
+            "--locked",
+            "--force",
+            "--root",
+            &root,
+            "--target-dir",
+            &build,
+            &krate,
+        ],
     )
     .map_err(|e| format!("fmi-sim could not be installed from crates.io: {e}"))?;
     eprintln!(
@@ -78,12 +109,12 @@ fn ensure_fmi_sim(ctx: &Ctx) -> Result<(), String> {
     }
 }
 
-/// True if the dynamic linker knows `libtbb.so.12`.
-fn has_tbb() -> bool {
+/// True if the dynamic linker knows a library whose name contains `library`.
+fn has_library(library: &str) -> bool {
     Command::new("ldconfig")
         .arg("-p")
         .output()
-        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains(TBB_LIBRARY))
+        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains(library))
 }
 
 fn is_root() -> bool {
@@ -94,27 +125,55 @@ fn is_root() -> bool {
 }
 
 fn ensure_tbb(ctx: &Ctx) -> Result<(), String> {
-    if has_tbb() {
-        eprintln!("xtask: {TBB_LIBRARY} present (ecos)");
+    ensure_debian_library(ctx, TBB_LIBRARY, &[TBB_PACKAGE], "ecospy's ecos library")
+}
+
+/// `library` known to the dynamic linker, else `packages` installed with apt-get (as root),
+/// else an error naming the packages `user` needs.
+fn ensure_debian_library(
+    ctx: &Ctx,
+    library: &str,
+    packages: &[&str],
+    user: &str,
+) -> Result<(), String> {
+    if has_library(library) {
+        eprintln!("xtask: {library} present ({user})");
         return Ok(());
     }
-    let missing = format!(
-        "ecospy's ecos library needs {TBB_LIBRARY}: install Debian's {TBB_PACKAGE} \
-         (apt-get install {TBB_PACKAGE})"
-    );
+    let list = packages.join(" ");
+    let missing =
+        format!("{user} needs {library}: install Debian's {list} (apt-get install {list})");
     if !is_root() || Command::new("apt-get").arg("--version").output().is_err() {
         return Err(missing);
     }
     let apt = OsString::from("apt-get");
-    let install = ["install", "-y", "--no-install-recommends", TBB_PACKAGE];
+    let mut install = vec!["install", "-y", "--no-install-recommends"];
+    install.extend_from_slice(packages);
     if run(ctx, &apt, &install).is_err() {
         // A fresh machine may have no package lists yet.
         run(ctx, &apt, &["update"]).map_err(|e| format!("{missing}: {e}"))?;
         run(ctx, &apt, &install).map_err(|e| format!("{missing}: {e}"))?;
     }
-    if has_tbb() {
+    if has_library(library) {
         Ok(())
     } else {
         Err(missing)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_version_is_read_from_either_form_of_the_line() {
+        let pinned = Some(format!("fmi-sim {FMI_SIM_VERSION}"));
+        let as_error = format!("Error: fmi-sim {FMI_SIM_VERSION}\n\nStack backtrace:\n   0: x");
+        assert_eq!(version_line(&as_error), pinned);
+        assert_eq!(
+            version_line(&format!("fmi-sim {FMI_SIM_VERSION}\n")),
+            pinned
+        );
+        assert_eq!(version_line("command not found"), None);
     }
 }
