@@ -4,16 +4,19 @@
 - fmi-sim (crates.io, the rust-fmi project's simulator; binary in $ROTORCRAFT_FMI_SIM):
   every FMI 2.0 FMU of `target/fmu` in Co-Simulation compared with fmpy's `simulate_fmu`; the
   rotorcraft in a configuration other than the packed one, chosen by Integers; the rotorcraft in Model Exchange (fmi-sim's only solver is forward Euler)
-  compared with fmpy's Euler at the same step; the FMI 3.0 FMUs, which fmi-sim 0.7.0 cannot
-  load (`FMI3_REJECTION`);
+  compared with fmpy's Euler at the same step. fmi-sim 0.7.0 cannot load the FMI 3.0
+  descriptions (`FMI3_REJECTION`): it runs copies whose Float64 variables lack the attributes
+  it does not know (`without_units`), the same binaries;
 - ecos (ecospy, PyPI): `ClosedLoop.ssp` as `xtask/cosim/system_files.py` writes it, compared
   with the fmpy master (`xtask/cosim/fmpy_master.py`), the same Jacobi scheme.
 """
 
 import csv
 import os
+import re
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -42,6 +45,23 @@ def fmi_sim():
     assert FMI_SIM.is_file(), (
         f"{FMI_SIM} is missing: `cargo xtask importers` installs it (cargo install fmi-sim)")
     return str(FMI_SIM)
+
+
+def without_units(fmu, directory):
+    """A copy of FMI 3.0 `fmu` whose Float64 variables carry no unit, displayUnit, quantity or
+    nominal (what fmi-sim 0.7.0 can read; the binary and everything else unchanged)."""
+    copy = Path(directory) / Path(fmu).name
+    attribute = re.compile(r'(<Float64 [^>]*?)\s(?:unit|displayUnit|quantity|nominal)="[^"]*"')
+    with zipfile.ZipFile(fmu) as z, zipfile.ZipFile(copy, "w", zipfile.ZIP_DEFLATED) as out:
+        for info in z.infolist():
+            data = z.read(info.filename)
+            if info.filename == "modelDescription.xml":
+                xml, n = data.decode(), 1
+                while n:
+                    xml, n = attribute.subn(r"\1", xml)
+                data = xml.encode()
+            out.writestr(info, data)
+    return copy
 
 
 def fmi_sim_args(fmi_sim, fmu, interface, out, stop, step, interval, init=(), extra=()):
@@ -88,12 +108,14 @@ def compare(got, want, names, label):
     return worst
 
 
-@pytest.mark.parametrize("name", FMUS_2)
-def test_fmi_sim_runs_every_fmi2_fmu_in_co_simulation_as_fmpy_does(fmi_sim, name, tmp_path):
+@pytest.mark.parametrize("name", FMUS_2 + FMUS_3)
+def test_fmi_sim_runs_every_fmu_in_co_simulation_as_fmpy_does(fmi_sim, name, tmp_path):
+    """FMI 3.0: fmi-sim runs the copy `without_units`, fmpy the FMU itself."""
     fmu = FMU_DIR / name
     assert fmu.is_file(), f"{fmu} is missing: run `cargo xtask fmu`"
     stop, h = 0.5, 0.01
-    got = run_fmi_sim(fmi_sim, fmu, "co-simulation", tmp_path / "out.csv", stop, h, h)
+    readable = without_units(fmu, tmp_path) if name in FMUS_3 else fmu
+    got = run_fmi_sim(fmi_sim, readable, "co-simulation", tmp_path / "out.csv", stop, h, h)
     outputs = real_outputs(fmu)
     want = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=stop, step_size=h,
                         output_interval=h, output=outputs)
@@ -109,8 +131,8 @@ def test_fmi_sim_runs_every_fmi2_fmu_in_co_simulation_as_fmpy_does(fmi_sim, name
 
 @pytest.mark.parametrize("name", FMUS_3)
 def test_fmi_sim_0_7_cannot_load_an_fmi3_fmu_with_units(fmi_sim, name, tmp_path):
-    """A limit of the tool, asserted so that a fixed fmi-sim shows here (then compare its FMI 3.0
-    runs with fmpy as above)."""
+    """A limit of the tool, asserted so that a fixed fmi-sim shows here (then run the FMI 3.0
+    FMUs themselves above, not their copies `without_units`)."""
     fmu = FMU_DIR / name
     p = subprocess.run(fmi_sim_args(fmi_sim, fmu, "co-simulation", tmp_path / "out.csv",
                                     0.1, 0.01, 0.01), capture_output=True, text=True, timeout=60)
@@ -134,12 +156,14 @@ def test_fmi_sim_flies_another_configuration_chosen_by_integers(fmi_sim, tmp_pat
     assert worst <= 1e-12, worst
 
 
-def test_fmi_sim_runs_the_rotorcraft_in_model_exchange_as_fmpy_does(fmi_sim, tmp_path):
-    """Forward Euler at 1e-3 s over 0.2 s in both (fmi-sim has no other solver)."""
-    name = "Rotorcraft.fmu"
+@pytest.mark.parametrize("name", ["Rotorcraft.fmu", "Rotorcraft3.fmu"])
+def test_fmi_sim_runs_the_rotorcraft_in_model_exchange_as_fmpy_does(fmi_sim, name, tmp_path):
+    """Forward Euler at 1e-3 s over 0.2 s in both (fmi-sim has no other solver); FMI 3.0 as
+    in Co-Simulation."""
     fmu = FMU_DIR / name
     stop, h, interval = 0.2, 1e-3, 0.01
-    got = run_fmi_sim(fmi_sim, fmu, "model-exchange", tmp_path / "me.csv", stop, h, interval)
+    readable = without_units(fmu, tmp_path) if name in FMUS_3 else fmu
+    got = run_fmi_sim(fmi_sim, readable, "model-exchange", tmp_path / "me.csv", stop, h, interval)
     names = ["u", "w", "q", "theta", "thrust", "beta0"]
     want = simulate_fmu(str(fmu), fmi_type="ModelExchange", solver="Euler", step_size=h,
                         stop_time=stop, output_interval=interval, output=names)
