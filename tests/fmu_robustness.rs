@@ -268,9 +268,16 @@ impl Oracle {
             terminated: false,
         }
     }
+    /// The aircraft flown: the built-in one `aircraft_type` (1, 2) selects, else (0) the one
+    /// the String `aircraft` names.
     fn aircraft(&self, vars: &Vars) -> String {
-        match &self.values[&vars.vr("aircraft")] {
-            Val::S(Some(s)) => s.clone(),
+        match (
+            &self.values[&vars.vr("aircraft_type")],
+            &self.values[&vars.vr("aircraft")],
+        ) {
+            (Val::I(1), _) => "bo105".into(),
+            (Val::I(2), _) => "aw09".into(),
+            (Val::I(0), Val::S(Some(s))) => s.clone(),
             v => unreachable!("{v:?}"),
         }
     }
@@ -308,6 +315,7 @@ impl Oracle {
                 }
                 let ok = match (var.name.as_str(), val) {
                     ("aircraft", Val::S(Some(s))) => !s.trim().is_empty(),
+                    ("aircraft_type", Val::I(n)) => (0..=3).contains(n),
                     (_, Val::S(None)) => false,
                     ("N_V", Val::I(n)) => {
                         *n >= 0
@@ -1005,6 +1013,10 @@ impl<'a> Fuzz<'a> {
                         i32::MIN,
                     ])
                 }
+            } else if name == "aircraft_type" {
+                // 0 = the String decides, 1 bo105, 2 aw09; out of range: -1, 4 (3, the xv15,
+                // is left out: every aircraft of this harness is a helicopter).
+                *self.rng.pick(&[0, 0, 0, 1, 2, -1, 4, i32::MAX])
             } else {
                 *self.rng.pick(&[0, 1, -1, i32::MAX])
             }),
