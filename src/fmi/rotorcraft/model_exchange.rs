@@ -14,7 +14,10 @@
 //! FMU for the asked ones. In Model Exchange, N_V is therefore fixed after initialization (a
 //! Co-Simulation instance may still switch it between steps).
 //!
-//! The state variables are served in Co-Simulation too (read-only, at the communication point).
+//! The state variables are served in Co-Simulation too (read-only, at the communication point),
+//! in any aircraft and N_V: another configuration's instance reads its own state of the declared
+//! name, or 0 (`RotorcraftModel::model_state_of`). The state list's aircraft and N_V are also
+//! the instance's start values (`Parameters::packed`).
 
 use std::path::Path;
 
