@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 from fmu_logging import callbacks_into
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -102,6 +103,27 @@ def initialize(s, vr, start=0.0, stop=None, **values):
             f.setReal([vr[name]], [float(value)])
     f.enterInitializationMode()
     f.exitInitializationMode()
+
+
+def in_initialization(md, unzipped, aircraft, n_v, name="test", **reals):
+    """A slave of the description's FMI version (FMU2Slave or FMU3Slave) with `aircraft`, `N_V`
+    and the Real parameters `reals` set, in initialization mode at t = 0."""
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    kind = FMU3Slave if md.fmiVersion == "3.0" else FMU2Slave
+    f = kind(guid=md.guid, unzipDirectory=unzipped,
+             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    f.instantiate()
+    if kind is FMU2Slave:
+        f.setupExperiment(startTime=0.0)
+    f.setString([vr["aircraft"]], [aircraft])
+    (f.setInt32 if kind is FMU3Slave else f.setInteger)([vr["N_V"]], [n_v])
+    for key, value in reals.items():
+        (f.setFloat64 if kind is FMU3Slave else f.setReal)([vr[key]], [float(value)])
+    if kind is FMU3Slave:
+        f.enterInitializationMode(startTime=0.0)
+    else:
+        f.enterInitializationMode()
+    return f
 
 
 _runs = {}

@@ -7,9 +7,8 @@ name or 0, with one warning)."""
 import math
 
 import pytest
+from conftest import in_initialization
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
-from fmpy.fmi3 import FMU3Slave
 
 CONFIGURATIONS = [(a, n) for a in ("bo105", "aw09", "xv15") for n in (0, 10, 12)]
 
@@ -47,23 +46,8 @@ def read_every_variable(f, md):
 
 @pytest.mark.parametrize("aircraft,n_v", CONFIGURATIONS)
 def test_every_declared_variable_reads_in_every_configuration(unpacked, aircraft, n_v):
-    version, md, unzipped = unpacked
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    if version == "fmi2":
-        f = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="every")
-        f.instantiate()
-        f.setupExperiment(startTime=0.0)
-        f.setString([vr["aircraft"]], [aircraft])
-        f.setInteger([vr["N_V"]], [n_v])
-        f.enterInitializationMode()
-    else:
-        f = FMU3Slave(guid=md.guid, unzipDirectory=unzipped,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="every")
-        f.instantiate()
-        f.setString([vr["aircraft"]], [aircraft])
-        f.setInt32([vr["N_V"]], [n_v])
-        f.enterInitializationMode(startTime=0.0)
+    _, md, unzipped = unpacked
+    f = in_initialization(md, unzipped, aircraft, n_v, name="every")
     try:
         during = read_every_variable(f, md)
         f.exitInitializationMode()

@@ -12,10 +12,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import KNOT, ROOT
+from conftest import KNOT, ROOT, in_initialization
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
 from fmpy.validation import validate_fmu
 from fmutool_check import assert_fmutool_clean
@@ -312,27 +311,11 @@ def open_fmu(path, aircraft, n_v):
     """An initialized slave of either version at the 60 kt trim: (fmu, vr, md)."""
     md = read_model_description(path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    d = extract(path)
+    f = in_initialization(md, extract(path), aircraft, n_v, name="dd", V_trim=60 * KNOT)
+    f.exitInitializationMode()
     if md.fmiVersion == "3.0":
-        f = FMU3Slave(guid=md.guid, unzipDirectory=d,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="dd")
-        f.instantiate()
-        f.setString([vr["aircraft"]], [aircraft])
-        f.setInt32([vr["N_V"]], [n_v])
-        f.setFloat64([vr["V_trim"]], [60 * KNOT])
-        f.enterInitializationMode(startTime=0.0)
-        f.exitInitializationMode()
         f.get, f.set = f.getFloat64, f.setFloat64
     else:
-        f = FMU2Slave(guid=md.guid, unzipDirectory=d,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="dd")
-        f.instantiate()
-        f.setupExperiment(startTime=0.0)
-        f.setString([vr["aircraft"]], [aircraft])
-        f.setInteger([vr["N_V"]], [n_v])
-        f.setReal([vr["V_trim"]], [60 * KNOT])
-        f.enterInitializationMode()
-        f.exitInitializationMode()
         f.get, f.set = f.getReal, f.setReal
     return f, vr, md
 
