@@ -74,26 +74,16 @@ fn ensure_fmi_sim(ctx: &Ctx) -> Result<(), String> {
     }
     // fmi-sim's fmi-sys generates its FMI bindings with bindgen, which loads libclang.
     ensure_debian_library(ctx, "libclang", CLANG_PACKAGES, "fmi-sim's build (bindgen)")?;
+    // cargo builds in a temporary directory and removes it: only the binary is kept (a CI
+    // cache of target/ holds its 18 MB, not the whole build).
     let root = tools_root(ctx).to_string_lossy().into_owned();
-    // The build directory is kept (target/tools/build): an interrupted or repeated install
-    // reuses what was compiled.
-    let build = tools_root(ctx).join("build").to_string_lossy().into_owned();
     let krate = format!("fmi-sim@{FMI_SIM_VERSION}");
     eprintln!("xtask: building fmi-sim {FMI_SIM_VERSION} (arrow among its dependencies: minutes)");
     let started = Instant::now();
     run(
         ctx,
         &ctx.cargo,
-        &[
-            "install",
-            "--locked",
-            "--force",
-            "--root",
-            &root,
-            "--target-dir",
-            &build,
-            &krate,
-        ],
+        &["install", "--locked", "--force", "--root", &root, &krate],
     )
     .map_err(|e| format!("fmi-sim could not be installed from crates.io: {e}"))?;
     eprintln!(
