@@ -231,7 +231,10 @@ that divides the communication step within 5 deg of azimuth for real blades, wit
 (lambda_beta + 1) Omega dt &lt;= 0.85 for virtual blades). SI units inside; display units deg,
 deg/s, kt and ft.</p>
 <p>Built-in aircraft (<code>resources/aircraft</code>): {aircraft}. <code>aircraft</code> may also be
-the path of a TOML file in the same format.</p>
+the path of a TOML file in the same format. The Integer <code>aircraft_type</code> selects a
+built-in aircraft without a String parameter (1 = bo105, 2 = aw09, 3 = xv15; 0, the default:
+<code>aircraft</code> decides). With no start value set the FMU flies the starts of this
+description.</p>
 <h2>Use from fmpy</h2>
 <pre>
 import numpy as np
@@ -323,10 +326,14 @@ pub fn target_dir(ctx: &Ctx) -> PathBuf {
 /// The aircraft and N_V whose continuous states the Model Exchange interface declares:
 /// `--aircraft NAME` and `--n-v K` of `cargo xtask fmu` (default: the starts of the parameters,
 /// bo105 with N_V = 10). The generated descriptions take them as the parameters' starts.
+///
+/// `--out DIR` writes the two rotorcraft FMUs into DIR instead of `target/fmu` (and not the
+/// control FMUs): a non-default build beside the default one the tests use.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeTarget {
     pub aircraft: String,
     pub n_v: usize,
+    pub out_dir: Option<PathBuf>,
 }
 
 impl MeTarget {
@@ -335,6 +342,7 @@ impl MeTarget {
         let mut t = MeTarget {
             aircraft: "bo105".into(),
             n_v: 10,
+            out_dir: None,
         };
         let mut it = args.iter();
         while let Some(a) = it.next() {
@@ -345,6 +353,7 @@ impl MeTarget {
             };
             match a.as_str() {
                 "--aircraft" => t.aircraft = value("--aircraft")?,
+                "--out" => t.out_dir = Some(PathBuf::from(value("--out")?)),
                 "--n-v" => {
                     let v = value("--n-v")?;
                     t.n_v = v
@@ -353,7 +362,7 @@ impl MeTarget {
                 }
                 other => {
                     return Err(format!(
-                        "unknown argument `{other}` (cargo xtask fmu [--aircraft NAME] [--n-v K])"
+                        "unknown argument `{other}` (cargo xtask fmu [--aircraft NAME] [--n-v K] [--out DIR])"
                     ))
                 }
             }
@@ -374,12 +383,24 @@ pub fn package(ctx: &Ctx) -> Result<PathBuf, String> {
 }
 
 /// Build both FMUs with the Model Exchange states of `target`.
+/// With `target.out_dir` only the two rotorcraft FMUs, into that directory.
 pub fn package_for(ctx: &Ctx, target: &MeTarget) -> Result<PathBuf, String> {
     let (xml, layout) = generated_description(ctx, target)?;
-    let fmu2 = package_fmi2(ctx, &xml, &layout)?;
-    package_fmi3(ctx, &xml, &layout)?;
-    crate::control_fmus::package(ctx)?;
+    let out_dir = match &target.out_dir {
+        Some(dir) => ctx.root.join(dir),
+        None => fmu_dir(ctx),
+    };
+    let fmu2 = package_fmi2(ctx, &xml, &layout, &out_dir)?;
+    package_fmi3(ctx, &xml, &layout, &out_dir)?;
+    if target.out_dir.is_none() {
+        crate::control_fmus::package(ctx)?;
+    }
     Ok(fmu2)
+}
+
+/// `target/fmu`, where the FMUs go.
+pub fn fmu_dir(ctx: &Ctx) -> PathBuf {
+    target_dir(ctx).join("fmu")
 }
 
 /// The packaged FMI 2.0 description (the source with the Model Exchange states of `target`
@@ -446,7 +467,12 @@ fn set_start(xml: &str, name: &str, value: &str) -> Result<String, String> {
 
 /// Build the release library and pack `target/fmu/Rotorcraft.fmu` (FMI 2.0 Co-Simulation and
 /// Model Exchange) with the generated description `xml` and the state list `layout`.
-pub fn package_fmi2(ctx: &Ctx, xml: &str, layout: &[u8]) -> Result<PathBuf, String> {
+pub fn package_fmi2(
+    ctx: &Ctx,
+    xml: &str,
+    layout: &[u8],
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
     run(
         ctx,
         &ctx.cargo,
@@ -461,13 +487,19 @@ pub fn package_fmi2(ctx: &Ctx, xml: &str, layout: &[u8]) -> Result<PathBuf, Stri
         &library,
         "linux64",
         "FMI 2.0 Co-Simulation and Model Exchange",
+        out_dir,
     )
 }
 
 /// Build the FMI 3.0 library (crate `fmi3/`, alone, so that the `rotorcraft` library in it is
 /// built without its fmi2 entry points) and pack `target/fmu/Rotorcraft3.fmu` with the FMI 3.0
 /// description generated from the FMI 2.0 one `xml2`.
-pub fn package_fmi3(ctx: &Ctx, xml2: &str, layout: &[u8]) -> Result<PathBuf, String> {
+pub fn package_fmi3(
+    ctx: &Ctx,
+    xml2: &str,
+    layout: &[u8],
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
     run(
         ctx,
         &ctx.cargo,
@@ -492,6 +524,7 @@ pub fn package_fmi3(ctx: &Ctx, xml2: &str, layout: &[u8]) -> Result<PathBuf, Str
         &library,
         "x86_64-linux",
         "FMI 3.0 Co-Simulation and Model Exchange",
+        out_dir,
     )
 }
 
@@ -501,7 +534,7 @@ fn read_model_description(ctx: &Ctx) -> Result<String, String> {
         .map_err(|e| format!("cannot read {}: {e}", xml_path.display()))
 }
 
-/// Pack `<id>.fmu` (id: the model identifier of `xml`) in `target/fmu`: the description, the
+/// Pack `<id>.fmu` (id: the model identifier of `xml`) in `out_dir`: the description, the
 /// library as `binaries/<platform>/<id>.so`, the aircraft and the documentation.
 fn pack(
     ctx: &Ctx,
@@ -510,6 +543,7 @@ fn pack(
     library: &Path,
     platform: &str,
     interface: &str,
+    out_dir: &Path,
 ) -> Result<PathBuf, String> {
     let root = &ctx.root;
     let d = read_description(xml).map_err(|e| format!("{MODEL_DESCRIPTION}: {e}"))?;
@@ -558,13 +592,16 @@ fn pack(
         0o644,
     ));
 
-    write_fmu(ctx, &d.model_identifier, &entries)
+    write_fmu(out_dir, &d.model_identifier, &entries)
 }
 
-/// Write `entries` as `target/fmu/<model_identifier>.fmu`; the archive's path.
-pub fn write_fmu(ctx: &Ctx, model_identifier: &str, entries: &[Entry]) -> Result<PathBuf, String> {
-    let out_dir = target_dir(ctx).join("fmu");
-    std::fs::create_dir_all(&out_dir)
+/// Write `entries` as `<out_dir>/<model_identifier>.fmu`; the archive's path.
+pub fn write_fmu(
+    out_dir: &Path,
+    model_identifier: &str,
+    entries: &[Entry],
+) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let fmu = out_dir.join(format!("{model_identifier}.fmu"));
     write_zip(&fmu, entries)?;
@@ -617,6 +654,18 @@ mod tests {
             html.contains("start_values={\"aircraft\": \"bo105\""),
             "braces unescaped"
         );
+    }
+
+    #[test]
+    fn the_arguments_choose_the_states_and_the_directory() {
+        let args = |a: &[&str]| a.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let t = MeTarget::from_args(&args(&["--aircraft", "aw09", "--n-v", "0", "--out", "d"]))
+            .unwrap();
+        assert_eq!((t.aircraft.as_str(), t.n_v), ("aw09", 0));
+        assert_eq!(t.out_dir, Some(PathBuf::from("d")));
+        assert_eq!(MeTarget::from_args(&[]).unwrap().out_dir, None);
+        let e = MeTarget::from_args(&args(&["--out"])).unwrap_err();
+        assert!(e.contains("--out needs a value"), "{e}");
     }
 
     #[test]
