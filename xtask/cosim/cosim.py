@@ -3,28 +3,33 @@
 
     cosim.py --fmu-dir target/fmu --out target/cosim             # the loop and report.md
     cosim.py --fmu-dir target/fmu --out target/cosim --campaign [--runs N] [--workers 1,2]
-             [--scheduler ADDRESS] [--duration S]                # the Dask campaign
+             [--scheduler ADDRESS] [--duration S] [--store PATH | --resume [PATH]]
+             [--new-store] [--run-timeout S] [--retries N]       # the Dask campaign
 
 The loop: the AW09 trimmed at 60 kt and in hover, moderate turbulence (W20 = 30 kt), 60 s,
 real blades (N_V = 0) against N_V = N = 5, closed by the autopilot, and the same runs open
 (the autopilot's outputs not connected). It writes ClosedLoop.ssp and OspSystemStructure.xml,
 runs the loop with the fmpy master (the reference), runs the system files with libcosim, tries
 fmpy's own SSP simulation, and writes report.md with its PNG figures. The campaign runs seeds
-x speeds x N_V on Dask and writes campaign/ (runs.csv, conditions.csv, campaign.json and a
-figure); report.md then shows it too.
+x speeds x N_V on Dask into its results store (run by run, resumable: docs/campaigns.md) and
+exports campaign/ (runs.csv, conditions.csv, a figure); report.md then shows it too.
 """
 
 import argparse
 import json
 import pathlib
+import subprocess
 import sys
 import time
+import tomllib
 
 import numpy as np
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import campaign  # noqa: E402
+import campaign_runner  # noqa: E402
+import campaign_store  # noqa: E402
 import figures  # noqa: E402
 import fmpy_master  # noqa: E402
 import libcosim_runner  # noqa: E402
@@ -35,6 +40,7 @@ import system_files  # noqa: E402
 
 SPEEDS = [0.0, 60.0]
 LIBCOSIM_DURATION = 10.0  # s
+DEFAULT_STORE = "campaign/store"  # under --out: target/cosim/campaign/store
 
 
 def blade_modes(blades):
@@ -169,19 +175,72 @@ def run_loop(fmus, out, duration):
         json.dump(data, f, indent=1)
 
 
-def run_campaign(fmus, out, runs, workers, scheduler, duration):
+def project_version():
+    """The workspace's version and, where git knows it, the commit: "0.1.0 (3fc84cc)"."""
+    root = HERE.parents[1]
+    with open(root / "Cargo.toml", "rb") as f:
+        version = tomllib.load(f)["package"]["version"]
+    try:
+        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "--short", "HEAD"],
+                                capture_output=True, text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        commit = ""
+    return f"{version} ({commit})" if commit else version
+
+
+def campaign_sessions(store, fmus, cases, info, worker_counts, a, resuming):
+    """One session per worker count (or one on the scheduler). The first runs what the store
+    does not hold as ok; without --resume each further count runs every case again, to
+    measure the scaling (replacing each row by an equal one, checked)."""
+    identity = {"project_version": info["project_version"],
+                **{k: v for k, v in info["definition"].items() if k.startswith("guid_")}}
+    timeout = a.run_timeout if a.run_timeout is not None else 60.0 + 2.0 * a.duration
+    for index, workers in enumerate(worker_counts):
+        held = store.ok_run_ids()
+        todo = [i for i in range(len(cases)) if (index > 0 and not resuming) or i not in held]
+        if not todo:
+            print(f"  all {len(cases)} runs are held as ok in {store.path}: nothing to run",
+                  flush=True)
+            continue
+        clock = time.perf_counter()
+        client, cluster = campaign_runner.connect(workers, a.scheduler, a.connect_timeout)
+        try:
+            campaign_runner.send_code(client)
+            s = campaign_runner.run(store, fmus, cases, todo, client, identity, timeout,
+                                    retries=a.retries, startup_s=time.perf_counter() - clock)
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+        print(f"  {len(todo)} runs on {s['workers']} workers: {s['runs_wall_s']:.1f} s"
+              f" (+{s['startup_s']:.1f} s start): {s['ok']} ok, {s['failed']} failed,"
+              f" {s['timed_out']} timed out, {s['retried']} retried"
+              + (f", {s['reran_differing']} differ from the held rows"
+                 if s["reran_differing"] else ""), flush=True)
+
+
+def run_campaign(fmus, out, a, worker_counts):
+    """The campaign into its store (--store, --resume), then the exports and the figure
+    from the store. A bad store or scheduler stops it with a one-line error before any run."""
+    cases = campaign.grid(a.runs, speeds=SPEEDS, n_vs=(0, 5), duration=a.duration)
+    info = campaign_runner.manifest(fmus, cases, project_version())
+    resuming = a.resume is not None
+    path = pathlib.Path(a.resume or a.store or out / DEFAULT_STORE)
+    store = campaign_store.open_store(path, info, resume=resuming, new_store=a.new_store)
+    print(f"campaign store {store.path}: {len(cases)} runs", flush=True)
+    try:
+        campaign_sessions(store, fmus, cases, info, worker_counts, a, resuming)
+    except KeyboardInterrupt:
+        raise campaign_runner.Interrupted(
+            f"interrupted: {len(store.run_files())} of {len(cases)} runs are stored in"
+            f" {store.path}; --resume {store.path} runs the rest") from None
     directory = out / "campaign"
-    cases = campaign.grid(runs, speeds=SPEEDS, n_vs=(0, 5), duration=duration)
-    timings, rows = [], None
-    for w in (workers if scheduler is None else [None]):
-        rows, timing = campaign.run_dask(fmus, cases, workers=w, scheduler=scheduler)
-        timing["scheduler"] = scheduler or "LocalCluster"
-        timings.append(timing)
-        print(f"  {timing['runs']} runs on {timing['workers']} workers: "
-              f"{timing['runs_wall_s']:.1f} s (+{timing['startup_s']:.1f} s start)", flush=True)
+    rows = store.rows()
     stats = campaign.statistics(rows)
-    campaign.write_tables(rows, stats, directory, timing=timings)
-    figures.campaign(stats, directory / "campaign.png")
+    campaign.write_tables(rows, stats, directory)
+    if any(s["runs"] for s in stats):
+        figures.campaign([s for s in stats if s["runs"]], directory / "campaign.png")
+    (directory / "store.json").write_text(json.dumps({"store": str(store.path)}) + "\n")
 
 
 def main():
@@ -196,6 +255,23 @@ def main():
                    help="LocalCluster worker counts, comma-separated, one campaign each "
                         "(default 2; e.g. 1,2 to measure the scaling)")
     p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler")
+    stores = p.add_mutually_exclusive_group()
+    stores.add_argument("--store", default=None,
+                        help=f"the campaign's results store (default OUT/{DEFAULT_STORE}); "
+                             "an existing store is refused: --resume or --new-store")
+    stores.add_argument("--resume", nargs="?", const="", default=None, metavar="STORE",
+                        help="continue the campaign in STORE (default OUT/"
+                             f"{DEFAULT_STORE}), starting it if new: runs held as ok are "
+                             "skipped; another campaign's store is refused")
+    p.add_argument("--new-store", action="store_true",
+                   help="replace the store's runs (another campaign's, or to start again)")
+    p.add_argument("--run-timeout", type=float, default=None,
+                   help="s a run may take before it is stored as timed out (default "
+                        "60 + 2 x duration)")
+    p.add_argument("--retries", type=int, default=2,
+                   help="times a run whose process crashed is run again (default 2)")
+    p.add_argument("--connect-timeout", type=float, default=10.0,
+                   help="s to wait for --scheduler to answer (default 10)")
     a = p.parse_args()
     out = pathlib.Path(a.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
@@ -207,7 +283,16 @@ def main():
             p.error(f"--workers {a.workers!r}: expected counts like 2 or 1,2")
         if a.runs < 1 or any(w < 1 for w in workers):
             p.error("--runs and --workers must be at least 1")
-        run_campaign(fmus, out, a.runs, workers, a.scheduler, a.duration)
+        if a.resume == "":
+            a.resume = str(out / DEFAULT_STORE)
+        try:
+            run_campaign(fmus, out, a, workers if a.scheduler is None else [None])
+        except campaign_runner.Interrupted as e:
+            print(f"cosim: {e}", file=sys.stderr)
+            sys.exit(130)
+        except (campaign_runner.CampaignError, campaign_store.StoreError) as e:
+            print(f"cosim: {e}", file=sys.stderr)
+            sys.exit(2)
     else:
         run_loop(fmus, out, a.duration)
     report = report_md.render(out)

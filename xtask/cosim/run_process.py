@@ -1,0 +1,65 @@
+"""The process that runs a Dask worker's closed-loop cases, one at a time (started by
+`isolated_run.RunProcess`): an FMU that crashes or hangs takes down this process, not the worker.
+
+Protocol, one JSON object a line: argv[1] is the FMU paths {component: path}; it extracts them
+and prints {"ready": pid}; then for each request {"run_id": i, "case": {...}} read from stdin it
+prints {"row": {...}} (campaign.run_case's row) or {"error": "..."} (the run raised). It ends
+at the end of stdin (its worker closed the pipe or died). Anything else written to stdout (by
+the FMUs or the libraries) is sent to stderr, so the replies stay parseable.
+
+Test-only fault switch: $ROTORCRAFT_CAMPAIGN_FAULTS names a JSON file {"abort": [run ids],
+"hang": [run ids]}, read before each run: the named runs call os.abort() (as a crashing FMU
+would) or never return. Without the variable (or the file) nothing is injected.
+"""
+
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+FAULTS_ENV = "ROTORCRAFT_CAMPAIGN_FAULTS"
+
+
+def injected_fault(run_id):
+    """'abort', 'hang' or None for this run (see the module's docstring)."""
+    path = os.environ.get(FAULTS_ENV)
+    if not path:
+        return None
+    try:
+        faults = json.loads(Path(path).read_text())
+    except FileNotFoundError:
+        return None
+    return next((kind for kind in ("abort", "hang") if run_id in faults.get(kind, [])), None)
+
+
+def serve(fmus, requests, replies):
+    import campaign
+    import loop_definition as loop
+
+    campaign.prepare(fmus)
+    replies.write(json.dumps({"ready": os.getpid()}) + "\n")
+    replies.flush()
+    for line in requests:
+        request = json.loads(line)
+        fault = injected_fault(request["run_id"])
+        if fault == "abort":
+            os.abort()
+        while fault == "hang":
+            time.sleep(3600)
+        try:
+            reply = {"row": campaign.run_case(fmus, loop.Case(**request["case"]))}
+        except Exception as e:  # the run's own error, reported as its result
+            reply = {"error": f"{type(e).__name__}: {e}"}
+        replies.write(json.dumps(reply) + "\n")
+        replies.flush()
+
+
+def main():
+    replies = os.fdopen(os.dup(1), "w")
+    os.dup2(2, 1)
+    serve(json.loads(sys.argv[1]), sys.stdin, replies)
+
+
+if __name__ == "__main__":
+    main()
