@@ -4,8 +4,9 @@
 //! Packs the FMUs (`cargo xtask fmu`: Rotorcraft.fmu, Autopilot.fmu, Turbulence.fmu in
 //! `target/fmu`), makes the Python environment and runs `xtask/cosim/cosim.py`, which writes
 //! `target/cosim/report.md` with its figures, `ClosedLoop.ssp` and `OspSystemStructure.xml`.
-//! With `--campaign` it runs the Dask Monte Carlo instead and writes `target/cosim/campaign/`
-//! (the report then shows it too).
+//! With `--campaign` it runs the Dask Monte Carlo instead, into its results store (by default
+//! `target/cosim/campaign/store`, resumable with `--resume`; docs/campaigns.md), and exports
+//! `target/cosim/campaign/` (the report then shows it too).
 
 use crate::{fmu, python, run, Ctx};
 
@@ -22,18 +23,39 @@ pub struct Options {
     pub forwarded: Vec<String>,
 }
 
-/// `[--campaign [--runs N] [--workers N[,N...]] [--scheduler ADDRESS]] [--duration S]`.
+/// The campaign's options: those that take a value, then the flags.
+const CAMPAIGN_VALUES: [&str; 7] = [
+    "--runs",
+    "--workers",
+    "--scheduler",
+    "--store",
+    "--run-timeout",
+    "--retries",
+    "--connect-timeout",
+];
+const CAMPAIGN_FLAGS: [&str; 2] = ["--resume", "--new-store"];
+
+/// `[--campaign [--runs N] [--workers N[,N...]] [--scheduler ADDRESS] [--store PATH |
+/// --resume [PATH]] [--new-store] [--run-timeout S] [--retries N] [--connect-timeout S]]
+/// [--duration S]`.
 pub fn parse(args: &[String]) -> Result<Options, String> {
     let mut campaign = false;
     let mut forwarded = Vec::new();
-    let mut it = args.iter();
+    let mut it = args.iter().peekable();
     while let Some(a) = it.next() {
         match a.as_str() {
-            "--campaign" => {
-                campaign = true;
+            "--campaign" | "--new-store" => {
+                campaign |= a == "--campaign";
                 forwarded.push(a.clone());
             }
-            "--runs" | "--workers" | "--scheduler" | "--duration" => {
+            "--resume" => {
+                // The store is optional: `--resume` alone continues the default store.
+                forwarded.push(a.clone());
+                if let Some(path) = it.next_if(|v| !v.starts_with("--")) {
+                    forwarded.push(path.clone());
+                }
+            }
+            v if CAMPAIGN_VALUES.contains(&v) || v == "--duration" => {
                 let value = it
                     .next()
                     .ok_or_else(|| format!("cosim: `{a}` needs a value"))?;
@@ -44,16 +66,17 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
             other => {
                 return Err(format!(
                     "cosim: unknown argument `{other}` (expected --campaign, --runs N, \
-                     --workers N, --scheduler ADDRESS, --duration S)"
+                     --workers N, --scheduler ADDRESS, --store PATH, --resume [PATH], \
+                     --new-store, --run-timeout S, --retries N, --connect-timeout S, \
+                     --duration S)"
                 ))
             }
         }
     }
-    let campaign_only = ["--runs", "--workers", "--scheduler"];
     if !campaign {
         if let Some(a) = forwarded
             .iter()
-            .find(|a| campaign_only.contains(&a.as_str()))
+            .find(|a| CAMPAIGN_VALUES.contains(&a.as_str()) || CAMPAIGN_FLAGS.contains(&a.as_str()))
         {
             return Err(format!("cosim: `{a}` needs --campaign"));
         }
@@ -66,13 +89,16 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
 
 fn check_value(flag: &str, value: &str) -> Result<(), String> {
     let positive_int = |v: &str| v.parse::<u32>().is_ok_and(|n| n >= 1);
+    let positive_s = |v: &str| v.parse::<f64>().is_ok_and(|s| s.is_finite() && s > 0.0);
     let ok = match flag {
         "--runs" => positive_int(value),
         "--workers" => value.split(',').all(positive_int),
         "--duration" => value
             .parse::<f64>()
             .is_ok_and(|d| d.is_finite() && d >= 4.0),
-        _ => !value.is_empty(),
+        "--run-timeout" | "--connect-timeout" => positive_s(value),
+        "--retries" => value.parse::<u32>().is_ok(),
+        _ => !value.is_empty() && !value.starts_with("--"),
     };
     if ok {
         Ok(())
@@ -81,6 +107,9 @@ fn check_value(flag: &str, value: &str) -> Result<(), String> {
             "--runs" => "an integer >= 1",
             "--workers" => "integers >= 1, comma-separated",
             "--duration" => "seconds >= 4 (one spectrum segment)",
+            "--run-timeout" | "--connect-timeout" => "seconds > 0",
+            "--retries" => "an integer >= 0",
+            "--store" => "a path",
             _ => "an address",
         };
         Err(format!("cosim: `{flag} {value}`: expected {limit}"))
@@ -110,6 +139,25 @@ pub fn run_cosim(ctx: &Ctx) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn resume_takes_an_optional_store() {
+        let o = parse(&args(&["--campaign", "--resume", "--runs", "4"])).unwrap();
+        assert_eq!(
+            o.forwarded,
+            args(&["--campaign", "--resume", "--runs", "4"])
+        );
+        let o = parse(&args(&["--campaign", "--resume", "/s", "--new-store"])).unwrap();
+        assert_eq!(
+            o.forwarded,
+            args(&["--campaign", "--resume", "/s", "--new-store"])
+        );
+        let o = parse(&args(&["--campaign", "--store", "/s", "--retries", "0"])).unwrap();
+        assert_eq!(
+            o.forwarded,
+            args(&["--campaign", "--store", "/s", "--retries", "0"])
+        );
+    }
 
     fn args(a: &[&str]) -> Vec<String> {
         a.iter().map(|s| s.to_string()).collect()
@@ -142,6 +190,14 @@ mod tests {
             (vec!["--duration", "1"], "--duration 1"),
             (vec!["--campaign", "--runs"], "`--runs` needs a value"),
             (vec!["--seeds", "3"], "unknown argument `--seeds`"),
+            (vec!["--campaign", "--retries", "-1"], "--retries -1"),
+            (vec!["--campaign", "--run-timeout", "0"], "--run-timeout 0"),
+            (
+                vec!["--campaign", "--store", "--resume"],
+                "--store --resume",
+            ),
+            (vec!["--resume"], "`--resume` needs --campaign"),
+            (vec!["--new-store"], "`--new-store` needs --campaign"),
         ] {
             let e = parse(&args(&bad)).unwrap_err();
             assert!(e.contains(names), "{e}");

@@ -138,6 +138,7 @@ mod tests {
             "libcosimpy",
             "dask",
             "distributed",
+            "pyarrow",
         ] {
             assert!(
                 lines.iter().any(|l| l
