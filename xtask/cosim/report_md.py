@@ -1,10 +1,13 @@
 """report.md of `cargo xtask cosim`, rendered from what the runs wrote: loop.json (the loop,
-libcosim, fmpy's SSP) and campaign/campaign.json (the Dask campaign), with their figures."""
+libcosim, fmpy's SSP) and the campaign's results store (named by campaign/store.json), with
+their figures."""
 
 import json
 from pathlib import Path
 
 import bounds
+import campaign
+import campaign_store
 import loop_definition as loop
 
 KNOT = loop.KNOT
@@ -228,51 +231,91 @@ def _systems_section(d):
     return lines
 
 
-def _campaign_section(c):
-    stats, timings = c["conditions"], c["timing"] or []
+def throughput(sessions):
+    """Per worker count (and scheduler kind): runs stored, their wall time, start-up, from the
+    store's sessions that ran anything; the per-run and per-hour figures."""
+    by = {}
+    for s in sessions:
+        runs = s["ok"] + s["failed"] + s["timed_out"]
+        if runs == 0:
+            continue
+        t = by.setdefault(s["workers"], {"workers": s["workers"], "runs": 0, "runs_wall_s": 0.0,
+                                         "startup_s": [], "sessions": 0})
+        t["runs"] += runs
+        t["runs_wall_s"] += s["runs_wall_s"]
+        t["startup_s"].append(s["startup_s"] or 0.0)
+        t["sessions"] += 1
+    out = []
+    for w, t in sorted(by.items()):
+        t["per_run_s"] = t["runs_wall_s"] / t["runs"]
+        t["runs_per_hour"] = 3600.0 / t["per_run_s"]
+        t["startup_s"] = max(t["startup_s"])
+        out.append(t)
+    return out
+
+
+def _campaign_section(store, figure):
+    rows = store.rows()
+    stats = campaign.statistics(rows)
+    timings = throughput(store.sessions())
+    statuses = {k: sum(r["status"] == k for r in rows) for k in ("ok", "failed", "timed_out")}
+    durations = sorted({r["duration_s"] for r in rows})
     lines = [
         "## Monte Carlo on Dask",
         "",
-        f"{sum(s['runs'] for s in stats)} runs of "
-        f"{c['runs'][0]['duration_s']:.0f} s (seeds x speeds x N_V), one Dask task each: the"
-        " task instantiates its own FMUs and runs the fmpy master (`xtask/cosim/campaign.py`).",
+        f"{len(rows)} runs of {', '.join(f'{d:g}' for d in durations)} s (seeds x speeds x"
+        " N_V), one Dask task each, each in a child process of its worker"
+        f" (`xtask/cosim/campaign_runner.py`), from the store `{store.path}`"
+        f" ({statuses['ok']} ok, {statuses['failed']} failed, {statuses['timed_out']} timed"
+        " out; docs/campaigns.md).",
         "",
-        "| condition | runs | failed | RMS phi mean / worst (deg) | RMS theta mean / worst"
-        " (deg) | max phi / theta worst (deg) | RMS d_theta1s / 1c mean (deg) | N/rev controls"
-        " mean / worst (dB) |",
+        "| condition | runs | stopped / failed / timed out | RMS phi mean / worst (deg) | RMS"
+        " theta mean / worst (deg) | max phi / theta worst (deg) | RMS d_theta1s / 1c mean"
+        " (deg) | N/rev controls mean / worst (dB) |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for s in stats:
         lines.append(
-            f"| {s['speed_kt']:g} kt, {_blades(s['n_v'])} | {s['runs']} | {s['failed']} | "
-            f"{_f(s['rms_phi_deg_mean'])} / {_f(s['rms_phi_deg_worst'])} | "
-            f"{_f(s['rms_theta_deg_mean'])} / {_f(s['rms_theta_deg_worst'])} | "
-            f"{_f(s['max_phi_deg_worst'], 1)} / {_f(s['max_theta_deg_worst'], 1)} | "
-            f"{_f(s['rms_d_theta1s_deg_mean'], 3)} / {_f(s['rms_d_theta1c_deg_mean'], 3)} | "
-            f"{_f(s['nrev_controls_db_mean'], 1)} / {_f(s['nrev_controls_db_worst'], 1)} |")
-    lines += ["", "![campaign](campaign/campaign.png)", ""]
+            f"| {s['speed_kt']:g} kt, {_blades(s['n_v'])} | {s['runs']} | {s['stopped']} /"
+            f" {s['failed']} / {s['timed_out']} | "
+            f"{_f(s.get('rms_phi_deg_mean'))} / {_f(s.get('rms_phi_deg_worst'))} | "
+            f"{_f(s.get('rms_theta_deg_mean'))} / {_f(s.get('rms_theta_deg_worst'))} | "
+            f"{_f(s.get('max_phi_deg_worst'), 1)} / {_f(s.get('max_theta_deg_worst'), 1)} | "
+            f"{_f(s.get('rms_d_theta1s_deg_mean'), 3)} / "
+            f"{_f(s.get('rms_d_theta1c_deg_mean'), 3)} | "
+            f"{_f(s.get('nrev_controls_db_mean'), 1)} / "
+            f"{_f(s.get('nrev_controls_db_worst'), 1)} |")
+    lines += ["", "Stopped: the run ended when a doStep failed (the envelope); failed and timed"
+              " out: no result (the cause is in the store's `message`).", ""]
+    if figure.is_file():
+        lines += ["![campaign](campaign/campaign.png)", ""]
     if timings:
         lines += [
             "Wall time against workers (this 2-core machine, shared; LocalCluster of"
-            " single-threaded worker processes; start-up = cluster start and code upload):",
+            " single-threaded worker processes; start-up = cluster start and code upload; the"
+            " store's sessions):",
             "",
-            "| workers | runs | start-up (s) | runs (s) | per run (s) | 10,000 runs (h) |",
-            "|---|---|---|---|---|---|",
+            "| workers | runs | start-up (s) | runs (s) | per run (s) | runs per hour |"
+            f" speed-up (against {timings[0]['workers']}) | 10,000 runs (h) |",
+            "|---|---|---|---|---|---|---|---|",
         ]
+        base = timings[0]
         for t in timings:
             lines.append(
                 f"| {t['workers']} | {t['runs']} | {_f(t['startup_s'], 1)} | "
                 f"{_f(t['runs_wall_s'], 1)} | {_f(t['per_run_s'], 3)} | "
+                f"{t['runs_per_hour']:.0f} | "
+                f"{_f(base['per_run_s'] / t['per_run_s'], 2)} | "
                 f"{_f(10000 * t['per_run_s'] / 3600, 2)} |")
-        base = min(timings, key=lambda t: t["workers"])
         per_worker_s = base["per_run_s"] * base["workers"]
+        hours = 10000 * per_worker_s / 3600
         lines += [
             "",
-            f"One run costs {per_worker_s:.2f} s of one worker; 10,000 runs are "
-            f"{10000 * per_worker_s / 3600:.1f} worker-hours: on W workers of this kind about "
-            f"{10000 * per_worker_s / 3600:.1f} / W hours plus the start-up (e.g. "
-            f"{10000 * per_worker_s / 3600 / 32:.2f} h on 32 workers) while the scheduler's"
-            " per-task overhead (milliseconds) stays far below a run.",
+            f"One run costs {per_worker_s:.2f} s of one worker; 10,000 such runs are"
+            f" {hours:.1f} worker-hours: on N workers of this kind about {hours:.1f} / N hours"
+            f" plus the start-up (e.g. {hours / 32:.2f} h on 32, {hours / 128:.2f} h on 128"
+            " workers) while the scheduler's per-task overhead (milliseconds) stays far below"
+            " a run.",
             "",
         ]
     return lines
@@ -288,9 +331,11 @@ def render(out):
         lines += _loop_section(d) + _systems_section(d)
     else:
         lines += ["(The loop has not been run: `cargo xtask cosim`.)", ""]
-    campaign_json = out / "campaign" / "campaign.json"
-    if campaign_json.is_file():
-        lines += _campaign_section(json.loads(campaign_json.read_text()))
+    pointer = out / "campaign" / "store.json"
+    store = (campaign_store.Store(json.loads(pointer.read_text())["store"])
+             if pointer.is_file() else None)
+    if store is not None and store.manifest_path.is_file():
+        lines += _campaign_section(store, out / "campaign" / "campaign.png")
     else:
         lines += ["(No campaign yet: `cargo xtask cosim --campaign`.)", ""]
     path = out / "report.md"

@@ -4,8 +4,9 @@
 Protocol, one JSON object a line: argv[1] is the FMU paths {component: path}; it extracts them
 and prints {"ready": pid}; then for each request {"run_id": i, "case": {...}} read from stdin it
 prints {"row": {...}} (campaign.run_case's row) or {"error": "..."} (the run raised). It ends
-at the end of stdin (its worker closed the pipe or died). Anything else written to stdout (by
-the FMUs or the libraries) is sent to stderr, so the replies stay parseable.
+at the end of stdin (its worker closed the pipe) or within a second of its worker's death.
+Anything else written to stdout (by the FMUs or the libraries) is sent to stderr, so the
+replies stay parseable.
 
 Test-only fault switch: $ROTORCRAFT_CAMPAIGN_FAULTS names a JSON file {"abort": [run ids],
 "hang": [run ids]}, read before each run: the named runs call os.abort() (as a crashing FMU
@@ -14,7 +15,9 @@ would) or never return. Without the variable (or the file) nothing is injected.
 
 import json
 import os
+import shutil
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -55,7 +58,24 @@ def serve(fmus, requests, replies):
         replies.flush()
 
 
+def exit_with_parent(poll_s=1.0):
+    """End this process within `poll_s` of its worker's end, also when it is busy with a run or
+    hangs (a worker killed with SIGKILL cannot stop its children)."""
+    parent = os.getppid()
+    scratch = os.environ.get("TMPDIR", "")  # the worker's RunProcess made it for this process
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(poll_s)
+        if Path(scratch).name.startswith("rotorcraft-run-"):
+            shutil.rmtree(scratch, ignore_errors=True)  # the extracted FMUs
+        os._exit(3)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
 def main():
+    exit_with_parent()
     replies = os.fdopen(os.dup(1), "w")
     os.dup2(2, 1)
     serve(json.loads(sys.argv[1]), sys.stdin, replies)
