@@ -58,17 +58,23 @@ def serve(fmus, requests, replies):
         replies.flush()
 
 
+def remove_scratch():
+    """The directory the worker's RunProcess made for this process (the extracted FMUs, the
+    log): removed by this process when its worker is gone or no longer needs it."""
+    scratch = os.environ.get("TMPDIR", "")
+    if Path(scratch).name.startswith("rotorcraft-run-"):
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
 def exit_with_parent(poll_s=1.0):
     """End this process within `poll_s` of its worker's end, also when it is busy with a run or
     hangs (a worker killed with SIGKILL cannot stop its children)."""
     parent = os.getppid()
-    scratch = os.environ.get("TMPDIR", "")  # the worker's RunProcess made it for this process
 
     def watch():
         while os.getppid() == parent:
             time.sleep(poll_s)
-        if Path(scratch).name.startswith("rotorcraft-run-"):
-            shutil.rmtree(scratch, ignore_errors=True)  # the extracted FMUs
+        remove_scratch()
         os._exit(3)
 
     threading.Thread(target=watch, daemon=True).start()
@@ -79,6 +85,7 @@ def main():
     replies = os.fdopen(os.dup(1), "w")
     os.dup2(2, 1)
     serve(json.loads(sys.argv[1]), sys.stdin, replies)
+    remove_scratch()  # the worker closed the pipe: it is ending
 
 
 if __name__ == "__main__":
