@@ -1,8 +1,7 @@
 """The closed loop (issue 15): Rotorcraft.fmu + Autopilot.fmu + Turbulence.fmu, wired by
-xtask/cosim/loop_definition.py, run by the fmpy master, by libcosim from the system files and
-as a Dask campaign. The bounds and their reasons are in xtask/cosim/bounds.py."""
+xtask/cosim/loop_definition.py, run by the fmpy master and by libcosim from the system files (the Dask campaign:
+test_campaign_faults.py). The bounds and their reasons are in xtask/cosim/bounds.py."""
 
-import math
 import os
 import sys
 import zipfile
@@ -16,7 +15,6 @@ from conftest import ROOT
 
 sys.path.insert(0, str(ROOT / "xtask" / "cosim"))
 import bounds  # noqa: E402
-import campaign  # noqa: E402
 import fmpy_master  # noqa: E402
 import libcosim_runner  # noqa: E402
 import loop_definition as loop  # noqa: E402
@@ -200,19 +198,3 @@ def test_libcosim_runs_the_system_file_and_the_values_arrive(fmus, master, tmp_p
     # The loop is closed in libcosim too: the AW09 stays at its 60 kt trim.
     assert np.all(np.abs(np.degrees(d["rotorcraft.theta"] - d["rotorcraft.theta"][0])) < 10.0)
     assert np.all(np.abs(d["rotorcraft.V_T"] - 60 * loop.KNOT) < 5.0)
-
-
-def test_dask_campaign_equals_the_same_runs_in_one_process(fmus):
-    cases = campaign.grid(20, speeds=(0.0, 60.0), n_vs=(0, BLADES), duration=8.0)
-    assert len(cases) == 20 and len({(c.seed, c.speed_kt, c.n_v) for c in cases}) == 20
-    local = campaign.run_local(fmus, cases, progress=False)
-    distributed, timing = campaign.run_dask(fmus, cases, workers=2, progress=False)
-    assert timing["workers"] == 2 and timing["runs"] == 20
-    for a, b in zip(local, distributed):
-        a, b = dict(a), dict(b)
-        a.pop("wall_s"), b.pop("wall_s")
-        assert a == b  # bitwise: the runs are deterministic
-    s_local, s_dask = campaign.statistics(local), campaign.statistics(distributed)
-    assert s_local == s_dask
-    assert [s["runs"] for s in s_local] == [5, 5, 5, 5]
-    assert all(math.isfinite(s["rms_theta_deg_mean"]) for s in s_local)

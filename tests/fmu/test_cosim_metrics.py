@@ -92,6 +92,18 @@ def test_statistics_give_mean_and_worst_per_condition():
     rows.append({"aircraft": "aw09", "speed_kt": 0.0, "n_v": 0, "seed": 1, "failed_at": 4.0,
                  "rms_theta_deg": 9.0})
     stats = campaign.statistics(rows)
-    assert [(s["speed_kt"], s["runs"], s["failed"]) for s in stats] == [(0.0, 1, 1), (60.0, 3, 0)]
+    assert [(s["speed_kt"], s["runs"], s["stopped"]) for s in stats] == [(0.0, 1, 1), (60.0, 3, 0)]
     assert stats[1]["rms_theta_deg_mean"] == pytest.approx(2.0)
     assert (stats[1]["rms_theta_deg_worst"], stats[1]["rms_theta_deg_worst_seed"]) == (3.0, 2)
+
+
+def test_statistics_of_store_rows_leave_out_the_runs_without_a_result():
+    ok = {"aircraft": "aw09", "speed_kt": 60.0, "n_v": 0, "failed_at": None, "status": "ok"}
+    rows = [dict(ok, seed=1, rms_theta_deg=1.0), dict(ok, seed=2, rms_theta_deg=None),
+            dict(ok, seed=3, rms_theta_deg=3.0),
+            dict(ok, seed=4, status="failed", failed_at=None, rms_theta_deg=None),
+            dict(ok, seed=5, status="timed_out", rms_theta_deg=None)]
+    (s,) = campaign.statistics(rows)
+    assert (s["runs"], s["stopped"], s["failed"], s["timed_out"]) == (3, 0, 1, 1)
+    assert s["rms_theta_deg_mean"] == 2.0
+    assert (s["rms_theta_deg_worst"], s["rms_theta_deg_worst_seed"]) == (3.0, 3)
