@@ -298,3 +298,12 @@ def test_a_half_written_run_file_does_not_break_the_reader(fmus, tmp_path):
                               resume=True)
     assert not tmp.exists()
     shutil.rmtree(store.path)
+
+
+def test_a_rerun_is_compared_with_the_held_row_on_the_results_only():
+    held = {"run_id": 3, "status": "ok", "worker": "tcp://a", "wall_s": 0.3, "seed": 2,
+            "rms_phi_deg": 0.25, "nrev_controls_db": float("nan")}
+    again = dict(held, worker="tcp://b", wall_s=0.5, finished_utc="later", attempts=2)
+    assert campaign_runner.same_result(held, again)  # execution details and NaN == NaN
+    assert not campaign_runner.same_result(held, dict(again, rms_phi_deg=0.25000000000000006))
+    assert not campaign_runner.same_result(held, dict(again, seed=3))

@@ -167,7 +167,7 @@ def run(store, fmus, cases, todo, client, identity, timeout, retries=2, progress
     called after each row is stored."""
     from dask.distributed import as_completed
 
-    held = {r["run_id"]: r for r in store.rows() if r["status"] == "ok"}
+    held = {i: store.row(i) for i in store.ok_run_ids() & set(todo)}  # rerun: compared
     workers = len(client.scheduler_info()["workers"])
     session = {"started_utc": campaign_store.utc_now(), "workers": workers,
                "scheduler": client.scheduler.address, "runs_to_do": len(todo),

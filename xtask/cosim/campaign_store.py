@@ -122,6 +122,10 @@ class Store:
         tables = [pq.read_table(f) for f in files]
         return pa.concat_tables(tables, promote_options="default").to_pylist()
 
+    def row(self, run_id):
+        """The stored row of one run."""
+        return pq.read_table(self.runs_dir / run_file_name(run_id)).to_pylist()[0]
+
     def ok_run_ids(self):
         """The run_ids held as ok (reads only two columns)."""
         ids = set()

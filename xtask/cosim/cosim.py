@@ -212,7 +212,8 @@ def campaign_sessions(store, fmus, cases, info, worker_counts, a, resuming):
             client.close()
             if cluster is not None:
                 cluster.close()
-        print(f"  {len(todo)} runs on {s['workers']} workers: {s['runs_wall_s']:.1f} s"
+        print(f"  {len(todo)} runs on {s['workers']} worker{'s' if s['workers'] != 1 else ''}:"
+              f" {s['runs_wall_s']:.1f} s"
               f" (+{s['startup_s']:.1f} s start): {s['ok']} ok, {s['failed']} failed,"
               f" {s['timed_out']} timed out, {s['retried']} retried"
               + (f", {s['reran_differing']} differ from the held rows"
