@@ -186,8 +186,9 @@ def run(store, fmus, cases, todo, client, identity, timeout, retries=2, progress
         return futures
 
     run_of = {}
-    futures = as_completed(submit(list(todo)))
+    futures = as_completed()
     try:
+        futures.update(submit(list(todo)))
         for future in futures:
             i = run_of.pop(future.key)
             try:
