@@ -19,7 +19,7 @@
 //!   and writes `target/paper/report.md` with its figures.
 //! - `cosim`: the closed loop of the rotorcraft, autopilot and turbulence FMUs
 //!   (`xtask/cosim/cosim.py`): `target/cosim/report.md`, the SSP and OSP system files; with
-//!   `--campaign` the Dask Monte Carlo (`target/cosim/campaign/`).
+//!   `--campaign` the Dask Monte Carlo, stored run by run (`target/cosim/campaign/store`).
 //! - `bench-fmu`: a 60 s co-simulation at a 0.01 s communication step through fmpy against the
 //!   same run through the Rust API, N_V = 0, 5, 10, 15: real-time factors and FMI overhead.
 //!
@@ -64,8 +64,11 @@ commands:
                     AW09 hover and 60 kt, real blades and N_V = 5) and write
                     target/cosim/report.md, ClosedLoop.ssp and OspSystemStructure.xml
   cosim --campaign [--runs N] [--workers N[,N..]] [--scheduler ADDRESS] [--duration S]
+        [--store PATH | --resume [PATH]] [--new-store] [--run-timeout S] [--retries N]
+        [--connect-timeout S]
                     the same loop over seeds x speeds x N_V on Dask (a LocalCluster, or the
-                    scheduler at ADDRESS): target/cosim/campaign/
+                    scheduler at ADDRESS), stored run by run (default
+                    target/cosim/campaign/store), resumable: docs/campaigns.md
   bench [ARGS...]   run the criterion benchmark benches/model.rs (ARGS go to criterion)
   bench-fmu         time a 60 s co-simulation through fmpy against the Rust API (N_V = 0, 5,
                     10, 15): real-time factors and FMI overhead per step
