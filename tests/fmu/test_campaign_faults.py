@@ -307,3 +307,22 @@ def test_a_rerun_is_compared_with_the_held_row_on_the_results_only():
     assert campaign_runner.same_result(held, again)  # execution details and NaN == NaN
     assert not campaign_runner.same_result(held, dict(again, rms_phi_deg=0.25000000000000006))
     assert not campaign_runner.same_result(held, dict(again, seed=3))
+
+
+def test_the_report_is_computed_from_the_store(tmp_path):
+    import report_md
+
+    store = campaign_store.open_store(tmp_path / "store", {"definition": {}})
+    case = {"aircraft": "aw09", "speed_kt": 60.0, "n_v": 0, "duration_s": 4.0, "attempts": 1,
+            "failed_at": None}
+    store.write_run(dict(case, run_id=0, status="ok", seed=1, rms_phi_deg=0.5))
+    store.write_run(dict(case, run_id=1, status="failed", seed=2, attempts=3,
+                         message="the run's process was killed by SIGABRT (3 attempts)"))
+    store.write_run(dict(case, run_id=2, status="timed_out", seed=3,
+                         message="no result within 6 s"))
+    text = "\n".join(report_md._campaign_section(store, tmp_path / "no.png"))
+    assert "(1 ok, 1 failed, 1 timed out;" in text
+    assert "| 60 kt, real blades | 1 | 0 / 1 / 1 | 0.50 / 0.50 |" in text
+    assert ("| 1 | 60 kt, real blades, seed 2 | failed | 3 | the run's process was killed by"
+            " SIGABRT (3 attempts) |") in text
+    assert "| 2 | 60 kt, real blades, seed 3 | timed_out | 1 | no result within 6 s |" in text

@@ -287,6 +287,15 @@ def _campaign_section(store, figure):
             f"{_f(s.get('nrev_controls_db_worst'), 1)} |")
     lines += ["", "Stopped: the run ended when a doStep failed (the envelope); failed and timed"
               " out: no result (the cause is in the store's `message`).", ""]
+    without = [r for r in rows if r["status"] != "ok"]
+    if without:
+        lines += [f"Runs without a result ({len(without)}"
+                  + (", the first 20" if len(without) > 20 else "") + "):", "",
+                  "| run | case | status | attempts | message |", "|---|---|---|---|---|"]
+        lines += [f"| {r['run_id']} | {r['speed_kt']:g} kt, {_blades(r['n_v'])}, seed"
+                  f" {r['seed']} | {r['status']} | {r['attempts']} |"
+                  f" {(r['message'] or '').replace('|', '/')} |" for r in without[:20]]
+        lines.append("")
     if figure.is_file():
         lines += ["![campaign](campaign/campaign.png)", ""]
     if timings:
