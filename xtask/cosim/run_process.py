@@ -84,7 +84,11 @@ def main():
     exit_with_parent()
     replies = os.fdopen(os.dup(1), "w")
     os.dup2(2, 1)
-    serve(json.loads(sys.argv[1]), sys.stdin, replies)
+    try:
+        serve(json.loads(sys.argv[1]), sys.stdin, replies)
+    except BrokenPipeError:  # the worker died during the run: nobody waits for the reply
+        remove_scratch()
+        os._exit(0)
     remove_scratch()  # the worker closed the pipe: it is ending
 
 
