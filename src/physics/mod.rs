@@ -1,6 +1,7 @@
 //! The physics: plain Rust, no FFI. Everything here is a pure function of its inputs.
 
 pub mod actuator;
+pub mod airfoil;
 pub mod airframe;
 pub mod atmosphere;
 pub mod body;

@@ -1,0 +1,201 @@
+//! Section aerodynamics of the blade elements: C_l, C_d, C_m as functions of the angle of
+//! attack over the whole circle and of the Mach number (docs/airfoil-tables.md).
+//!
+//! Two kinds behind one interface, [`Section::coefficients`]:
+//! - [`AnalyticPolar`]: the lift slope clipped at C_lmax, the drag polynomial, no pitching
+//!   moment, reverse flow by `frames::reverse_flow_angle` (the polar of DESIGN.md 3.2), with the
+//!   optional Prandtl-Glauert lift slope and Korn-Lock drag rise ([`compressibility`]);
+//! - [`AirfoilTable`]: a C81 table ([`c81`]) interpolated bilinearly in (alpha, Mach)
+//!   ([`grid`]), clamped to the table's Mach range.
+//!
+//! Angles in rad at this interface (the tables store degrees); Mach numbers from the section's
+//! own speed |U| = sqrt(U_T^2 + U_P^2) and the atmosphere's speed of sound. C_m is about the
+//! quarter chord, nose up positive.
+
+pub mod c81;
+pub mod compressibility;
+pub mod grid;
+pub mod tip_loss;
+
+use crate::physics::frames::{reverse_flow_angle, wrap_pi};
+use c81::{CoefficientTable, C81};
+use grid::Grid;
+use std::sync::Arc;
+
+/// Section coefficients at one (alpha, Mach).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coefficients {
+    pub cl: f64,
+    pub cd: f64,
+    /// About the quarter chord, nose up positive.
+    pub cm: f64,
+}
+
+/// The analytic polar with its optional compressibility corrections.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalyticPolar {
+    /// Lift-curve slope a0, 1/rad (incompressible).
+    pub lift_slope: f64,
+    /// Stall cap on |C_l|.
+    pub cl_max: f64,
+    /// C_d = d0 + d1 |alpha_eff| + d2 alpha_eff^2.
+    pub drag: [f64; 3],
+    /// Lift slope a0 times [`compressibility::prandtl_glauert`] (the cap C_lmax unchanged).
+    pub prandtl_glauert: bool,
+    /// Thickness ratio t/c of the Korn-Lock drag rise ([`compressibility::korn_lock_drag_rise`]);
+    /// None: no drag rise.
+    pub drag_rise_thickness: Option<f64>,
+}
+
+impl AnalyticPolar {
+    /// C_l, C_d, C_m at `alpha` (rad, any value) and `mach`. Without either correction, C_l
+    /// and C_d are bit for bit `blade::section_coefficients`.
+    #[inline]
+    pub fn coefficients(&self, alpha: f64, mach: f64) -> Coefficients {
+        let a_eff = reverse_flow_angle(alpha);
+        let slope = if self.prandtl_glauert {
+            self.lift_slope * compressibility::prandtl_glauert(mach)
+        } else {
+            self.lift_slope
+        };
+        let cl = (slope * a_eff).clamp(-self.cl_max, self.cl_max);
+        let [d0, d1, d2] = self.drag;
+        let mut cd = d0 + d1 * a_eff.abs() + d2 * a_eff * a_eff;
+        if let Some(t) = self.drag_rise_thickness {
+            cd += compressibility::korn_lock_drag_rise(mach, t, cl);
+        }
+        Coefficients { cl, cd, cm: 0.0 }
+    }
+
+    /// The polar tabulated as a C81 airfoil at `alpha_deg` (deg, from -180 to 180) and `mach`.
+    pub fn tabulate(&self, title: &str, alpha_deg: &[f64], mach: &[f64]) -> C81 {
+        let table = |pick: fn(&Coefficients) -> f64| CoefficientTable {
+            mach: mach.to_vec(),
+            alpha: alpha_deg.to_vec(),
+            values: alpha_deg
+                .iter()
+                .flat_map(|&a| {
+                    mach.iter()
+                        .map(move |&m| pick(&self.coefficients(a.to_radians(), m)))
+                })
+                .collect(),
+        };
+        C81 {
+            title: title.to_string(),
+            cl: table(|c| c.cl),
+            cd: table(|c| c.cd),
+            cm: table(|c| c.cm),
+        }
+    }
+}
+
+/// A C81 airfoil ready for lookup: its three tables as [`Grid`]s in degrees.
+#[derive(Clone, PartialEq)]
+pub struct AirfoilTable {
+    /// Where it came from (a path or a built-in table name).
+    pub source: String,
+    pub title: String,
+    cl: Grid,
+    cd: Grid,
+    cm: Grid,
+    /// The Mach range the three tables share (the narrowest); outside it the values are those
+    /// at its ends.
+    pub mach_range: (f64, f64),
+}
+
+impl std::fmt::Debug for AirfoilTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "AirfoilTable({:?}, {:?})", self.source, self.title)
+    }
+}
+
+impl AirfoilTable {
+    /// Precompute the lookup of a (validated) C81 airfoil.
+    pub fn new(c81: &C81, source: &str) -> AirfoilTable {
+        let grid =
+            |t: &CoefficientTable| Grid::new(t.alpha.clone(), t.mach.clone(), t.values.clone());
+        let (cl, cd, cm) = (grid(&c81.cl), grid(&c81.cd), grid(&c81.cm));
+        let ranges = [cl.mach_range(), cd.mach_range(), cm.mach_range()];
+        let mach_range = (
+            ranges.iter().map(|r| r.0).fold(f64::NEG_INFINITY, f64::max),
+            ranges.iter().map(|r| r.1).fold(f64::INFINITY, f64::min),
+        );
+        AirfoilTable {
+            source: source.to_string(),
+            title: c81.title.clone(),
+            cl,
+            cd,
+            cm,
+            mach_range,
+        }
+    }
+
+    /// C_l, C_d, C_m at `alpha` (rad, any value: wrapped into (-180, 180] deg) and `mach`
+    /// (clamped to each table's Mach range).
+    #[inline]
+    pub fn coefficients(&self, alpha: f64, mach: f64) -> Coefficients {
+        let a = wrap_pi(alpha).to_degrees();
+        Coefficients {
+            cl: self.cl.at(a, mach),
+            cd: self.cd.at(a, mach),
+            cm: self.cm.at(a, mach),
+        }
+    }
+}
+
+/// The section model of a blade: the analytic polar or a table.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Section {
+    Analytic(AnalyticPolar),
+    Table(Arc<AirfoilTable>),
+}
+
+impl Section {
+    #[inline]
+    pub fn coefficients(&self, alpha: f64, mach: f64) -> Coefficients {
+        match self {
+            Section::Analytic(p) => p.coefficients(alpha, mach),
+            Section::Table(t) => t.coefficients(alpha, mach),
+        }
+    }
+}
+
+/// The airfoil tables embedded in the crate (the built-in aircraft and the FMU use them
+/// without files): (name as aircraft files give it, C81 text). Licences and sources:
+/// aircraft/tables/README.md.
+pub const BUILTIN_TABLES: &[(&str, &str)] = &[(
+    "tables/naca23012_hart2.c81",
+    include_str!("../../../aircraft/tables/naca23012_hart2.c81"),
+)];
+
+/// Load the table `name` for an aircraft file in directory `base`: the file `base/name` if it
+/// exists (`name` itself when `base` is None), else the built-in table of that name. The
+/// error is one line naming the path tried, or the table's own line and problem.
+pub fn load_table(name: &str, base: Option<&std::path::Path>) -> Result<AirfoilTable, String> {
+    let path = match base {
+        Some(dir) => dir.join(name),
+        None => std::path::PathBuf::from(name),
+    };
+    if path.is_file() {
+        let c = c81::read_file(&path).map_err(|e| e.to_string())?;
+        return Ok(AirfoilTable::new(&c, &path.display().to_string()));
+    }
+    match BUILTIN_TABLES.iter().find(|(n, _)| *n == name) {
+        Some((n, text)) => {
+            let c = c81::parse(text, n).map_err(|e| e.to_string())?;
+            Ok(AirfoilTable::new(&c, n))
+        }
+        None => Err(format!(
+            "no airfoil table {} (not a file, and not a built-in table: {})",
+            path.display(),
+            BUILTIN_TABLES
+                .iter()
+                .map(|(n, _)| *n)
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests;
