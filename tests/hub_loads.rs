@@ -164,6 +164,7 @@ fn blade_inputs(model: &Model, i: usize, x: &[f64], u: &Controls) -> (HubMotion,
         velocity: rotor.to_local * (v_air + rates.cross(&rotor.position)),
         omega: rotor.to_local * rates * rotor.mirror,
         density: isa(-x[body_index::Z_D]).density,
+        speed_of_sound: isa(-x[body_index::Z_D]).speed_of_sound,
     };
     let inflow = Inflow {
         lambda0: rotor.induced_power_factor * x[s.inflow],

@@ -392,6 +392,7 @@ fn delta3_pitches_a_flapping_blade_by_minus_tan_delta3_times_the_flap() {
         velocity: Vec3::new(20.0, 0.0, 2.0),
         omega: Vec3::zeros(),
         density: 1.225,
+        speed_of_sound: 340.29,
     };
     let inflow = Inflow {
         lambda0: 0.05,

@@ -267,6 +267,47 @@ pub struct MainRotorConfig {
     /// straight to the rotor).
     #[serde(default)]
     pub mixing: Option<RotorMixing>,
+    /// C81 airfoil table of every blade section (docs/airfoil-tables.md): a path relative to
+    /// the aircraft file's directory, or a built-in table (`tables/naca23012_hart2.c81`).
+    /// Absent (the default): the analytic polar of `lift_slope`, `cl_max` and `drag_d*`, which
+    /// stay required with a table too (the Lock number and the trim's first guess use them).
+    #[serde(default)]
+    pub airfoil_table: Option<String>,
+    /// The table `airfoil_table` names, loaded by the aircraft readers ([`load_aircraft`],
+    /// [`from_toml_str`]); None without one.
+    #[serde(skip)]
+    pub airfoil: Option<std::sync::Arc<crate::physics::airfoil::AirfoilTable>>,
+    /// Prandtl-Glauert factor 1/sqrt(1 - M^2) on the analytic polar's lift slope (default
+    /// false; not with a table, which holds its own Mach dependence).
+    #[serde(default)]
+    pub prandtl_glauert: bool,
+    /// Thickness ratio t/c of the Korn-Lock drag rise added to the analytic polar's drag
+    /// (absent, the default: no drag rise; not with a table). In (0, 0.3].
+    #[serde(default)]
+    pub drag_rise_thickness: Option<f64>,
+    /// Tip loss: `constant` (the default: no lift outboard of `tip_loss` R) or `prandtl`
+    /// (Prandtl's factor on each section's lift from its inflow angle and the blade count;
+    /// needs `tip_loss = 1`).
+    #[serde(default)]
+    pub tip_loss_model: TipLossModel,
+    /// Equivalent flat-plate drag area of the hub and mast, m^2 (default 0): a drag
+    /// rho/2 |V| V f along the air velocity at `hub_drag_position`.
+    #[serde(default)]
+    pub hub_drag_area: f64,
+    /// Where the hub drag acts, body axes relative to the CG, m (default: the hub `position`).
+    #[serde(default)]
+    pub hub_drag_position: Option<[f64; 3]>,
+}
+
+/// How a main rotor loses lift towards its tips.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TipLossModel {
+    /// No lift outboard of B R (`tip_loss` = B), drag only.
+    #[default]
+    Constant,
+    /// Prandtl's factor F on every section's lift ([`crate::physics::airfoil::tip_loss`]).
+    Prandtl,
 }
 
 fn default_stations() -> usize {
@@ -511,10 +552,10 @@ pub fn builtin(name: &str) -> Option<&'static str> {
 /// - If it is neither, the error names the argument and lists the built-ins.
 pub fn load_aircraft(name_or_path: &str) -> Result<AircraftConfig, ConfigError> {
     if let Some((name, text)) = find_builtin(name_or_path) {
-        return from_toml_str(text, name);
+        return parse_in(text, name, None);
     }
     match std::fs::read_to_string(name_or_path) {
-        Ok(text) => from_toml_str(&text, name_or_path),
+        Ok(text) => parse_in(&text, name_or_path, Some(&directory_of(name_or_path))),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Err(ConfigError::new(
             name_or_path,
             "",
@@ -545,7 +586,7 @@ pub fn load_aircraft_in(
     if plain_name {
         let file = aircraft_dir.join(format!("{}.toml", name_or_path.to_ascii_lowercase()));
         if let Ok(text) = std::fs::read_to_string(&file) {
-            return from_toml_str(&text, &file.display().to_string());
+            return parse_in(&text, &file.display().to_string(), Some(aircraft_dir));
         }
     }
     load_aircraft(name_or_path)
@@ -556,12 +597,41 @@ pub fn load_aircraft_in(
 /// `origin` (a file name or built-in name) becomes [`ConfigError::file`]. Parse errors carry
 /// the key path (`main_rotor[0].radius`) and a one-line problem, with ` (line L)` appended
 /// when the position in the text is known. A missing field is reported under its own key.
+///
+/// Airfoil tables (`airfoil_table`) are read relative to the current directory, else taken
+/// from the built-in tables ([`crate::physics::airfoil::BUILTIN_TABLES`]).
 pub fn from_toml_str(text: &str, origin: &str) -> Result<AircraftConfig, ConfigError> {
+    parse_in(text, origin, Some(std::path::Path::new(".")))
+}
+
+/// [`from_toml_str`] with airfoil tables read relative to `base` (None: built-in tables only,
+/// as for the built-in aircraft).
+fn parse_in(
+    text: &str,
+    origin: &str,
+    base: Option<&std::path::Path>,
+) -> Result<AircraftConfig, ConfigError> {
     let deserializer = toml::Deserializer::new(text);
-    let config: AircraftConfig = serde_path_to_error::deserialize(deserializer)
+    let mut config: AircraftConfig = serde_path_to_error::deserialize(deserializer)
         .map_err(|e| parse_error(text, origin, e.path(), e.inner()))?;
     config.validate(origin)?;
+    for (i, rotor) in config.main_rotor.iter_mut().enumerate() {
+        if let Some(name) = &rotor.airfoil_table {
+            let table = crate::physics::airfoil::load_table(name, base).map_err(|problem| {
+                ConfigError::new(origin, format!("main_rotor[{i}].airfoil_table"), problem)
+            })?;
+            rotor.airfoil = Some(std::sync::Arc::new(table));
+        }
+    }
     Ok(config)
+}
+
+/// The directory of an aircraft file path (`.` for a bare file name).
+fn directory_of(path: &str) -> std::path::PathBuf {
+    match std::path::Path::new(path).parent() {
+        Some(dir) if !dir.as_os_str().is_empty() => dir.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    }
 }
 
 fn parse_error(
@@ -664,6 +734,9 @@ pub const MAX_BLADES: usize = 16;
 
 /// Largest magnitude of a wing panel's sweep or dihedral, rad (45 deg).
 const MAX_WING_ANGLE: f64 = std::f64::consts::FRAC_PI_4;
+
+/// The largest hub drag area, m^2 (a whole helicopter's flat-plate area is 1 to 3 m^2).
+const MAX_HUB_DRAG_AREA: f64 = 10.0;
 
 /// Allowed number of radial stations per blade.
 const RADIAL_STATIONS: std::ops::RangeInclusive<usize> = 2..=64;
@@ -933,6 +1006,50 @@ fn validate_main_rotor(c: &Check, p: &str, r: &MainRotorConfig) -> Result<(), Co
         validate_mixing(c, &k("mixing.theta0"), &m.theta0)?;
         validate_mixing(c, &k("mixing.theta1s"), &m.theta1s)?;
         validate_mixing(c, &k("mixing.theta1c"), &m.theta1c)?;
+    }
+    if r.airfoil_table.is_some() {
+        for (key, on) in [
+            ("prandtl_glauert", r.prandtl_glauert),
+            ("drag_rise_thickness", r.drag_rise_thickness.is_some()),
+        ] {
+            if on {
+                return Err(c.fail(
+                    k(key),
+                    "corrects the analytic polar only: an airfoil_table holds its own Mach dependence",
+                ));
+            }
+        }
+    }
+    if let Some(t) = r.drag_rise_thickness {
+        c.finite(&k("drag_rise_thickness"), t)?;
+        if !(t > 0.0 && t <= 0.3) {
+            return Err(c.fail(
+                k("drag_rise_thickness"),
+                format!("a thickness ratio t/c must lie in (0, 0.3], got {t}"),
+            ));
+        }
+    }
+    if r.tip_loss_model == TipLossModel::Prandtl && r.tip_loss != 1.0 {
+        return Err(c.fail(
+            k("tip_loss_model"),
+            format!(
+                "prandtl replaces the constant tip loss: tip_loss must be 1, got {}",
+                r.tip_loss
+            ),
+        ));
+    }
+    c.non_negative(&k("hub_drag_area"), r.hub_drag_area)?;
+    if r.hub_drag_area > MAX_HUB_DRAG_AREA {
+        return Err(c.fail(
+            k("hub_drag_area"),
+            format!(
+                "{} m^2 is implausible for a hub (at most {MAX_HUB_DRAG_AREA} m^2)",
+                r.hub_drag_area
+            ),
+        ));
+    }
+    if let Some(pos) = &r.hub_drag_position {
+        c.finite_all(&k("hub_drag_position"), pos)?;
     }
     if !RADIAL_STATIONS.contains(&r.radial_stations) {
         return Err(c.fail(

@@ -695,7 +695,8 @@ impl Model {
         let omega = Vec3::new(x[P], x[Q], x[R]);
         let euler = Vec3::new(x[PHI], x[THETA], x[PSI]);
         let altitude = -x[Z_D];
-        let rho = isa(altitude).density;
+        let air = isa(altitude);
+        let rho = air.density;
         // Velocity of the CG relative to the air, body axes.
         let v_air = self.air_velocity(v, euler);
 
@@ -715,7 +716,7 @@ impl Model {
                 &state,
                 hub_velocity,
                 omega,
-                rho,
+                &air,
                 &pitch,
                 &mut x_dot[s.flap_rate..s.flap_rate + n],
             );
@@ -723,6 +724,12 @@ impl Model {
             x_dot[s.azimuth] = rotor.omega;
             main.force += out.hub_force;
             main.moment += out.hub_moment + rotor.position.cross(&out.hub_force);
+            // Hub and mast drag, counted with the rotor (zero unless configured).
+            if rotor.hub_drag_area > 0.0 {
+                let (drag_force, drag_moment) = rotor.hub_drag(v_air, omega, rho);
+                main.force += drag_force;
+                main.moment += drag_moment;
+            }
             on_rotor(out);
         }
 

@@ -169,14 +169,14 @@ pub const BUILTIN_TABLES: &[(&str, &str)] = &[(
 )];
 
 /// Load the table `name` for an aircraft file in directory `base`: the file `base/name` if it
-/// exists (`name` itself when `base` is None), else the built-in table of that name. The
+/// exists, else the built-in table of that name (`base` None: the built-in table only). The
 /// error is one line naming the path tried, or the table's own line and problem.
 pub fn load_table(name: &str, base: Option<&std::path::Path>) -> Result<AirfoilTable, String> {
     let path = match base {
         Some(dir) => dir.join(name),
         None => std::path::PathBuf::from(name),
     };
-    if path.is_file() {
+    if base.is_some() && path.is_file() {
         let c = c81::read_file(&path).map_err(|e| e.to_string())?;
         return Ok(AirfoilTable::new(&c, &path.display().to_string()));
     }

@@ -10,6 +10,7 @@
 //! weight in the flap equation and in the inertial hub loads; radial (yawed-flow) velocity in the
 //! section aerodynamics.
 
+use crate::physics::airfoil::{tip_loss::prandtl_factor, Section};
 use crate::physics::fast_math::{self, x2::F64x2, x2::Mask2};
 use crate::physics::frames::Vec3;
 
@@ -56,6 +57,21 @@ pub struct BladeProperties {
     pub drag: [f64; 3],
     /// Switch for tests of the structural dynamics alone.
     pub aerodynamics: bool,
+    /// Section aerodynamics other than the plain analytic polar: an airfoil table, a
+    /// compressibility correction or Prandtl's tip loss (docs/airfoil-tables.md). None (the
+    /// default): `lift_slope`, `cl_max` and `drag` in the two-lane element loop, bit for bit
+    /// the model before airfoil tables.
+    pub sections: Option<SectionAero>,
+}
+
+/// The section model of a blade's elements when it is not the plain analytic polar.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SectionAero {
+    /// C_l, C_d, C_m of (alpha, Mach).
+    pub section: Section,
+    /// Prandtl's tip-loss factor on the lift with this many blades; None: the stations'
+    /// `lifting` flags (the constant tip loss B).
+    pub prandtl_blades: Option<f64>,
 }
 
 /// Hub motion relative to the air, in local hub axes.
@@ -67,6 +83,9 @@ pub struct HubMotion {
     pub omega: Vec3,
     /// Air density, kg/m^3.
     pub density: f64,
+    /// Speed of sound, m/s: the sections' Mach numbers |U| / a (used only with
+    /// [`BladeProperties::sections`]).
+    pub speed_of_sound: f64,
 }
 
 /// Induced inflow, positive down through the disc, as fractions of Omega R:
@@ -98,8 +117,13 @@ pub struct BladeLoads {
     pub moment: Vec3,
     /// Aerodynamic force on the blade, N.
     pub aero_force: Vec3,
-    /// Aerodynamic moment about the hub centre, N m (its z component is the drag torque).
+    /// Aerodynamic moment about the hub centre, N m (its z component is the drag torque),
+    /// including the sections' pitching moments.
     pub aero_moment: Vec3,
+    /// Aerodynamic pitching moment of the blade about its quarter-chord line (the feathering
+    /// axis), N m, nose up positive: what the pitch link of the torsionally rigid blade
+    /// carries (zero for the analytic polar, which has no C_m).
+    pub pitch_moment: f64,
 }
 
 /// Section lift and drag coefficients at angle of attack `alpha` (rad, any value).
@@ -179,6 +203,7 @@ pub fn blade_loads_at(
     let mut aero_force = Vec3::zeros();
     let mut aero_moment = Vec3::zeros();
     let mut flap_moment_aero = 0.0;
+    let mut pitch_moment = 0.0;
     if p.aerodynamics {
         let omega_r = om * p.radius;
         let v_hinge = hub.velocity + w.cross(&h) + h_dot;
@@ -206,10 +231,31 @@ pub fn blade_loads_at(
             cl_max: p.cl_max,
             drag: p.drag,
         };
-        let [f_n, f_t, m_n, m_t] = element_sums(&p.stations, &c).map(|v| 0.5 * hub.density * v);
-        aero_force = n_hat * f_n + t_hat * f_t;
-        aero_moment = h.cross(&aero_force) + e_r.cross(&(n_hat * m_n + t_hat * m_t));
-        flap_moment_aero = m_n;
+        match &p.sections {
+            None => {
+                let [f_n, f_t, m_n, m_t] =
+                    element_sums(&p.stations, &c).map(|v| 0.5 * hub.density * v);
+                aero_force = n_hat * f_n + t_hat * f_t;
+                aero_moment = h.cross(&aero_force) + e_r.cross(&(n_hat * m_n + t_hat * m_t));
+                flap_moment_aero = m_n;
+            }
+            Some(sections) => {
+                let env = SectionInputs {
+                    aero: sections,
+                    inv_speed_of_sound: 1.0 / hub.speed_of_sound,
+                    inv_radius: 1.0 / p.radius,
+                };
+                let [f_n, f_t, m_n, m_t, m_p] =
+                    element_sums_sections(&p.stations, &c, &env).map(|v| 0.5 * hub.density * v);
+                aero_force = n_hat * f_n + t_hat * f_t;
+                // The pitching moment, nose up, is a moment along e_r (t x n = e_r).
+                aero_moment = h.cross(&aero_force)
+                    + e_r.cross(&(n_hat * m_n + t_hat * m_t))
+                    + e_r * m_p;
+                flap_moment_aero = m_n;
+                pitch_moment = m_p;
+            }
+        }
     }
 
     let i_b = p.flap_inertia;
@@ -231,6 +277,7 @@ pub fn blade_loads_at(
         moment: aero_moment - inertial_moment,
         aero_force,
         aero_moment,
+        pitch_moment,
     }
 }
 
@@ -322,6 +369,65 @@ fn element_sums(stations: &[Station], c: &ElementInputs) -> [f64; 4] {
         sums[1] += dt;
         sums[2] += s * dn;
         sums[3] += s * dt;
+    }
+    sums
+}
+
+/// What [`element_sections`] needs beyond [`ElementInputs`].
+struct SectionInputs<'a> {
+    aero: &'a SectionAero,
+    /// 1 / speed of sound, s/m.
+    inv_speed_of_sound: f64,
+    /// 1 / R, 1/m.
+    inv_radius: f64,
+}
+
+/// One element with a general section model: (s, dF_n, dF_t, dM_p) as [`element`] gives the
+/// first three, with C_l, C_d, C_m from `env.aero` at the element's angle of attack and Mach
+/// number |U| / a, and the pitching moment dM_p = |U|^2 c^2 C_m w (all divided by rho/2).
+/// Lift is zero on the drag-only stations, times Prandtl's factor at x = r/R with the
+/// element's inflow angle atan(|U_P| / |U_T|) when that is on.
+#[inline]
+fn element_sections(st: &Station, c: &ElementInputs, env: &SectionInputs) -> [f64; 4] {
+    let s = st.r - c.e;
+    let v_i = c.vi0 + st.r * c.vi1;
+    let u_t = c.ut0 + s * c.ut1;
+    let u_p = c.up0 + s * c.up1 - c.n_z * v_i;
+    let phi = fast_math::atan2(u_p, u_t);
+    let alpha = c.cyclic + st.twist - phi;
+    let speed = (u_t * u_t + u_p * u_p).sqrt();
+    let co = env.aero.section.coefficients(alpha, speed * env.inv_speed_of_sound);
+    let mut cl = if st.lifting { co.cl } else { 0.0 };
+    if let Some(blades) = env.aero.prandtl_blades {
+        // The inflow angle to the disc plane, folded into [0, pi/2] (reverse flow too).
+        let a = phi.abs();
+        let inflow_angle = a.min(std::f64::consts::PI - a);
+        cl *= prandtl_factor(blades, st.r * env.inv_radius, inflow_angle);
+    }
+    let q = speed * st.chord * st.weight;
+    [
+        s,
+        q * (u_t * cl - u_p * co.cd),
+        -q * (u_p * cl + u_t * co.cd),
+        q * speed * st.chord * co.cm,
+    ]
+}
+
+/// [`element_sums`] with a general section model: [F_n, F_t, sum s dF_n, sum s dF_t, M_p] /
+/// (rho/2), station by station.
+fn element_sums_sections(
+    stations: &[Station],
+    c: &ElementInputs,
+    env: &SectionInputs,
+) -> [f64; 5] {
+    let mut sums = [0.0; 5];
+    for st in stations {
+        let [s, dn, dt, dm] = element_sections(st, c, env);
+        sums[0] += dn;
+        sums[1] += dt;
+        sums[2] += s * dn;
+        sums[3] += s * dt;
+        sums[4] += dm;
     }
     sums
 }
@@ -445,6 +551,7 @@ mod tests {
             moment: aero_moment - inertial_moment,
             aero_force,
             aero_moment,
+            pitch_moment: 0.0,
         }
     }
 
@@ -491,6 +598,7 @@ mod tests {
             cl_max: 1.5,
             drag: [0.0074, 0.00961, 0.29395],
             aerodynamics: true,
+            sections: None,
         };
         let inflow = Inflow {
             lambda0: 0.03,
@@ -512,6 +620,7 @@ mod tests {
                 velocity: Vec3::new(speed, 2.0, 3.0),
                 omega: rates,
                 density: 1.1,
+                speed_of_sound: 340.0,
             };
             for k in 0..24 {
                 let psi = k as f64 * std::f64::consts::TAU / 24.0;
@@ -660,6 +769,7 @@ mod tests {
             cl_max: 1.5,
             drag: [0.01, 0.0, 0.0],
             aerodynamics: true,
+            sections: None,
         };
         assert!((section_coefficients(&p, 0.1).0 - 0.6).abs() < 1e-15);
         assert_eq!(section_coefficients(&p, 0.5).0, 1.5);

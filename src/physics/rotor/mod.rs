@@ -11,10 +11,15 @@ pub mod flap_map;
 pub mod inflow;
 pub mod mbc;
 
+use crate::physics::atmosphere::Air;
 use crate::physics::config::MAX_BLADES;
 use crate::physics::config::{helicopter_weight, MainRotorConfig, NacelleConfig, Rotation};
 use crate::physics::frames::{rot_x, rot_y, Mat3, Vec3};
-use blade::{blade_loads_at, gauss_legendre, BladeProperties, HubMotion, Inflow, Pitch, Station};
+use crate::physics::airfoil::{AnalyticPolar, Section};
+use crate::physics::config::TipLossModel;
+use blade::{
+    blade_loads_at, gauss_legendre, BladeProperties, HubMotion, Inflow, Pitch, SectionAero, Station,
+};
 use flap_map::FlapLayout;
 use inflow::{pitt_peters_rates, AeroCoefficients};
 use mbc::{
@@ -59,6 +64,10 @@ pub struct MainRotor {
     /// The fixed mounting: forward and lateral shaft tilt, rad, the y mirror, and the tilting
     /// nacelle if any (the rotor's `to_local`, `position` and `omega` follow its angle).
     mount: Mount,
+    /// Hub and mast drag: flat-plate area, m^2, and where it acts, body axes from the CG, m
+    /// (config `hub_drag_area`, `hub_drag_position`).
+    pub hub_drag_area: f64,
+    pub hub_drag_position: Vec3,
 }
 
 #[derive(Debug, Clone)]
@@ -182,6 +191,7 @@ impl MainRotor {
             cl_max: cfg.cl_max,
             drag: [cfg.drag_d0, cfg.drag_d1, cfg.drag_d2],
             aerodynamics: true,
+            sections: section_aero(cfg),
         };
         let (mirror, flip) = match cfg.rotation {
             Rotation::Counterclockwise => (1.0, Mat3::identity()),
@@ -232,7 +242,23 @@ impl MainRotor {
             inflow_moment_forcing: cfg.inflow_moment_forcing,
             induced_power_factor: cfg.induced_power_factor,
             mount,
+            hub_drag_area: cfg.hub_drag_area,
+            hub_drag_position: Vec3::from(cfg.hub_drag_position.unwrap_or(cfg.position)),
         })
+    }
+
+    /// The hub and mast drag at body velocity `v_air` (of the CG relative to the air, body
+    /// axes, m/s), body rate `omega` (rad/s) and density `rho`: (force, moment about the CG),
+    /// body axes, N and N m. D = -rho/2 f |V| V with V the air-relative velocity of
+    /// [`Self::hub_drag_position`]; zero without a drag area.
+    pub fn hub_drag(&self, v_air: Vec3, omega: Vec3, rho: f64) -> (Vec3, Vec3) {
+        if self.hub_drag_area == 0.0 {
+            return (Vec3::zeros(), Vec3::zeros());
+        }
+        let pos = self.hub_drag_position;
+        let v = v_air + omega.cross(&pos);
+        let force = v * (-0.5 * rho * self.hub_drag_area * v.norm());
+        (force, pos.cross(&force))
     }
 
     /// True if the rotor sits on a tilting nacelle.
@@ -331,16 +357,18 @@ impl MainRotor {
 
     /// Evaluate the rotor; the flap accelerations d(b_dot)/dt (rad/s^2, one per coordinate) are
     /// written into `flap_accel`. `hub_velocity` (m/s) and `body_rate` (rad/s) are in body axes;
-    /// the hub velocity is that of the hub centre relative to the air. No heap allocation.
+    /// the hub velocity is that of the hub centre relative to the air; `air` gives the density
+    /// and (for Mach-dependent sections) the speed of sound. No heap allocation.
     pub fn evaluate(
         &self,
         state: &RotorState,
         hub_velocity: Vec3,
         body_rate: Vec3,
-        density: f64,
+        air: &Air,
         pitch: &Pitch,
         flap_accel: &mut [f64],
     ) -> RotorOutput {
+        let density = air.density;
         let om = self.omega;
         let b = state.flap;
         let b_dot = state.flap_rate;
@@ -349,6 +377,7 @@ impl MainRotor {
             velocity: self.to_local * hub_velocity,
             omega: self.to_local * body_rate * self.mirror,
             density,
+            speed_of_sound: air.speed_of_sound,
         };
         // The blades see kappa lambda0 (kappa = 1: exactly the state); the state itself, which
         // sets the mass flow of Pitt-Peters and the wake, stays the momentum-theory inflow.
@@ -456,6 +485,34 @@ impl MainRotor {
             beta1s,
             beta1c,
         }
+    }
+}
+
+/// The blade's section model from the configuration: None for the plain analytic polar (no
+/// table, no compressibility correction, constant tip loss), the default.
+fn section_aero(cfg: &MainRotorConfig) -> Option<SectionAero> {
+    let section = match &cfg.airfoil {
+        Some(table) => Section::Table(table.clone()),
+        None => Section::Analytic(AnalyticPolar {
+            lift_slope: cfg.lift_slope,
+            cl_max: cfg.cl_max,
+            drag: [cfg.drag_d0, cfg.drag_d1, cfg.drag_d2],
+            prandtl_glauert: cfg.prandtl_glauert,
+            drag_rise_thickness: cfg.drag_rise_thickness,
+        }),
+    };
+    let prandtl_blades = match cfg.tip_loss_model {
+        TipLossModel::Prandtl => Some(cfg.blades as f64),
+        TipLossModel::Constant => None,
+    };
+    let plain = matches!(&section, Section::Analytic(p) if !p.prandtl_glauert && p.drag_rise_thickness.is_none());
+    if plain && prandtl_blades.is_none() {
+        None
+    } else {
+        Some(SectionAero {
+            section,
+            prandtl_blades,
+        })
     }
 }
 
