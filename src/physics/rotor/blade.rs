@@ -249,9 +249,8 @@ pub fn blade_loads_at(
                     element_sums_sections(&p.stations, &c, &env).map(|v| 0.5 * hub.density * v);
                 aero_force = n_hat * f_n + t_hat * f_t;
                 // The pitching moment, nose up, is a moment along e_r (t x n = e_r).
-                aero_moment = h.cross(&aero_force)
-                    + e_r.cross(&(n_hat * m_n + t_hat * m_t))
-                    + e_r * m_p;
+                aero_moment =
+                    h.cross(&aero_force) + e_r.cross(&(n_hat * m_n + t_hat * m_t)) + e_r * m_p;
                 flap_moment_aero = m_n;
                 pitch_moment = m_p;
             }
@@ -396,7 +395,10 @@ fn element_sections(st: &Station, c: &ElementInputs, env: &SectionInputs) -> [f6
     let phi = fast_math::atan2(u_p, u_t);
     let alpha = c.cyclic + st.twist - phi;
     let speed = (u_t * u_t + u_p * u_p).sqrt();
-    let co = env.aero.section.coefficients(alpha, speed * env.inv_speed_of_sound);
+    let co = env
+        .aero
+        .section
+        .coefficients(alpha, speed * env.inv_speed_of_sound);
     let mut cl = if st.lifting { co.cl } else { 0.0 };
     if let Some(blades) = env.aero.prandtl_blades {
         // The inflow angle to the disc plane, folded into [0, pi/2] (reverse flow too).
@@ -415,11 +417,7 @@ fn element_sections(st: &Station, c: &ElementInputs, env: &SectionInputs) -> [f6
 
 /// [`element_sums`] with a general section model: [F_n, F_t, sum s dF_n, sum s dF_t, M_p] /
 /// (rho/2), station by station.
-fn element_sums_sections(
-    stations: &[Station],
-    c: &ElementInputs,
-    env: &SectionInputs,
-) -> [f64; 5] {
+fn element_sums_sections(stations: &[Station], c: &ElementInputs, env: &SectionInputs) -> [f64; 5] {
     let mut sums = [0.0; 5];
     for st in stations {
         let [s, dn, dt, dm] = element_sections(st, c, env);
@@ -779,3 +777,7 @@ mod tests {
         assert!((cl - 0.6).abs() < 1e-12);
     }
 }
+
+#[cfg(test)]
+#[path = "blade_sections_tests.rs"]
+mod sections_tests;

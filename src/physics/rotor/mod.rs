@@ -11,12 +11,12 @@ pub mod flap_map;
 pub mod inflow;
 pub mod mbc;
 
+use crate::physics::airfoil::{AnalyticPolar, Section};
 use crate::physics::atmosphere::Air;
+use crate::physics::config::TipLossModel;
 use crate::physics::config::MAX_BLADES;
 use crate::physics::config::{helicopter_weight, MainRotorConfig, NacelleConfig, Rotation};
 use crate::physics::frames::{rot_x, rot_y, Mat3, Vec3};
-use crate::physics::airfoil::{AnalyticPolar, Section};
-use crate::physics::config::TipLossModel;
 use blade::{
     blade_loads_at, gauss_legendre, BladeProperties, HubMotion, Inflow, Pitch, SectionAero, Station,
 };

@@ -1,0 +1,288 @@
+//! Tests of the blade elements on a general section model ([`SectionAero`]): the scalar loop
+//! against the two-lane analytic one, a table of the analytic polar, continuity through
+//! reverse flow, Mach from the local speed, Prandtl's tip loss and the pitching moment.
+
+use super::*;
+use crate::physics::airfoil::{c81, AirfoilTable, AnalyticPolar};
+use std::sync::Arc;
+
+/// The Bo105 blade (aircraft/bo105.toml: R 4.91 m, c 0.27 m, twist -0.14 rad, Omega 44.4 rad/s,
+/// the analytic polar), 10 Gauss stations, no hinge offset.
+fn bo105_blade() -> BladeProperties {
+    let (radius, chord) = (4.91, 0.27);
+    let stations = gauss_legendre(10)
+        .into_iter()
+        .map(|(x, w)| {
+            let r = 0.5 * radius * (1.0 + x);
+            Station {
+                r,
+                weight: 0.5 * radius * w,
+                chord,
+                twist: -0.14 * r / radius,
+                lifting: true,
+            }
+        })
+        .collect();
+    BladeProperties {
+        stations,
+        radius,
+        hinge_offset: 0.0,
+        omega: 44.4,
+        mass: 28.8,
+        first_moment: 70.7,
+        flap_inertia: 231.7,
+        flap_spring: 113_330.0,
+        precone: 0.0,
+        pitch_flap: 0.0,
+        lift_slope: 6.113,
+        cl_max: 1.5,
+        drag: [0.0074, 0.00961, 0.29395],
+        aerodynamics: true,
+        sections: None,
+    }
+}
+
+fn polar(p: &BladeProperties) -> AnalyticPolar {
+    AnalyticPolar {
+        lift_slope: p.lift_slope,
+        cl_max: p.cl_max,
+        drag: p.drag,
+        prandtl_glauert: false,
+        drag_rise_thickness: None,
+    }
+}
+
+fn with_section(p: &BladeProperties, section: Section, prandtl: bool) -> BladeProperties {
+    BladeProperties {
+        sections: Some(SectionAero {
+            section,
+            prandtl_blades: prandtl.then_some(4.0),
+        }),
+        ..p.clone()
+    }
+}
+
+fn hub(speed: f64) -> HubMotion {
+    HubMotion {
+        velocity: Vec3::new(speed, 0.0, 2.0),
+        omega: Vec3::new(0.05, -0.02, 0.0),
+        density: 1.225,
+        speed_of_sound: 340.29,
+    }
+}
+
+const INFLOW: Inflow = Inflow {
+    lambda0: 0.04,
+    lambda1s: 0.0,
+    lambda1c: 0.02,
+};
+const PITCH: Pitch = Pitch {
+    theta0: 0.2,
+    theta1s: -0.06,
+    theta1c: 0.02,
+};
+
+fn loads(p: &BladeProperties, speed: f64, psi: f64) -> BladeLoads {
+    blade_loads(p, &hub(speed), &INFLOW, &PITCH, psi, 0.03, 0.2)
+}
+
+fn largest_difference(a: &BladeLoads, b: &BladeLoads) -> (f64, f64) {
+    let df = (a.aero_force - b.aero_force).norm() / b.aero_force.norm();
+    let dm = (a.aero_moment - b.aero_moment).norm() / b.aero_moment.norm();
+    (df, dm)
+}
+
+#[test]
+fn the_general_loop_on_the_analytic_polar_is_the_two_lane_loop() {
+    let plain = bo105_blade();
+    let general = with_section(&plain, Section::Analytic(polar(&plain)), false);
+    for speed in [0.0, 30.0, 80.0] {
+        for k in 0..12 {
+            let psi = k as f64 * std::f64::consts::TAU / 12.0;
+            let (a, b) = (loads(&general, speed, psi), loads(&plain, speed, psi));
+            let (df, dm) = largest_difference(&a, &b);
+            assert!(
+                df < 1e-14 && dm < 1e-14,
+                "{speed} m/s, psi {psi}: {df:e} {dm:e}"
+            );
+            assert_eq!(
+                a.beta_ddot.to_bits() == b.beta_ddot.to_bits(),
+                a.beta_ddot == b.beta_ddot
+            );
+            assert_eq!(a.pitch_moment, 0.0);
+        }
+    }
+}
+
+#[test]
+fn a_table_of_the_analytic_polar_gives_the_analytic_element_loads_within_its_interpolation_error() {
+    // A C81 table of the polar at every degree and at the stall angles (the lift's kinks), at
+    // Mach 0 and 1. C_l is then exact between the nodes and C_d (curvature 2 d2) errs by at
+    // most delta = h^2/8 * 2 d2 = (pi/180)^2 d2 / 4 = 2.24e-5 (0.3 % of d0), so each element's
+    // dF_n = q (U_T C_l - U_P C_d) and dF_t = -q (U_P C_l + U_T C_d) differ from the polar's by
+    // at most q |U_P| delta and q |U_T| delta; at the nodes not at all. Away from |alpha| = 90
+    // deg, where the polar itself jumps.
+    let plain = bo105_blade();
+    let p = polar(&plain);
+    let stall = (p.cl_max / p.lift_slope).to_degrees();
+    let mut alpha: Vec<f64> = (-180..=180).map(f64::from).collect();
+    alpha.extend([stall, -stall, 180.0 - stall, stall - 180.0]);
+    alpha.sort_by(f64::total_cmp);
+    let c = p.tabulate("ANALYTIC", &alpha, &[0.0, 1.0]);
+    let text = c81::write(&c, c81::Layout::Free);
+    let table = AirfoilTable::new(&c81::parse(&text, "t").unwrap(), "t");
+    let aero = SectionAero {
+        section: Section::Table(Arc::new(table)),
+        prandtl_blades: None,
+    };
+    let env = SectionInputs {
+        aero: &aero,
+        inv_speed_of_sound: 1.0 / 340.0,
+        inv_radius: 1.0 / plain.radius,
+    };
+    let delta = (std::f64::consts::PI / 180.0).powi(2) * p.drag[2] / 4.0;
+    let mut checked = 0;
+    for ut0 in [-60.0, -20.0, 0.0, 30.0, 80.0] {
+        for cyclic in [-0.3, 0.05, 0.2, 0.45] {
+            let c = ElementInputs {
+                e: 0.0,
+                ut0,
+                ut1: 44.4,
+                up0: -2.0,
+                up1: 0.3,
+                n_z: -0.99,
+                vi0: 8.0,
+                vi1: 0.4,
+                cyclic,
+                lift_slope: p.lift_slope,
+                cl_max: p.cl_max,
+                drag: p.drag,
+            };
+            for st in &plain.stations {
+                let (s, dn, dt) = element(st, &c);
+                let [s2, dn2, dt2, dm2] = element_sections(st, &c, &env);
+                let u_t = c.ut0 + s * c.ut1;
+                let u_p = c.up0 + s * c.up1 - c.n_z * (c.vi0 + st.r * c.vi1);
+                let a = (c.cyclic + st.twist - fast_math::atan2(u_p, u_t)).to_degrees();
+                let a = crate::physics::frames::wrap_pi(a.to_radians()).to_degrees();
+                if (a.abs() - 90.0).abs() < 1.0 {
+                    continue;
+                }
+                let q = (u_t * u_t + u_p * u_p).sqrt() * st.chord * st.weight;
+                let round = 1e-12 * q * (u_t.abs() + u_p.abs());
+                assert_eq!((s, dm2), (s2, 0.0));
+                assert!(
+                    (dn2 - dn).abs() <= q * u_p.abs() * delta + round,
+                    "{a} deg: dF_n"
+                );
+                assert!(
+                    (dt2 - dt).abs() <= q * u_t.abs() * delta + round,
+                    "{a} deg: dF_t"
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 150);
+}
+
+#[test]
+fn the_loads_have_no_jump_where_a_station_enters_reverse_flow_with_a_table() {
+    // On the retreating side (psi = 270 deg) U_T = Omega r - V: sweeping V from 30 to 70 m/s
+    // moves the reverse-flow boundary out from r = 0.68 m to 1.58 m, across the stations at
+    // r = 0.79 m and 1.39 m (U_P about 7 m/s there, so |alpha| passes 90 deg at U_T about
+    // -1.5 m/s, V = 36.5 and 63.3 m/s). The
+    // table (continuous over the circle) gives loads that change by O(h) per step h of V; the
+    // analytic polar's lift jumps from +C_lmax to -C_lmax at |alpha| = 90 deg, so its largest
+    // change per step stays finite as h -> 0 (the test's check that it would catch a jump).
+    let plain = bo105_blade();
+    let table = crate::physics::airfoil::load_table("tables/naca23012_hart2.c81", None).unwrap();
+    let tabled = with_section(&plain, Section::Table(Arc::new(table)), false);
+    let psi = 1.5 * std::f64::consts::PI;
+    let largest_step = |p: &BladeProperties, h: f64| {
+        let n = (40.0 / h) as usize;
+        let mut worst: f64 = 0.0;
+        let mut last = loads(p, 30.0, psi);
+        for i in 1..=n {
+            let now = loads(p, 30.0 + i as f64 * h, psi);
+            worst = worst.max((now.aero_force - last.aero_force).norm());
+            last = now;
+        }
+        worst
+    };
+    let (coarse, fine) = (largest_step(&tabled, 1e-2), largest_step(&tabled, 1e-4));
+    assert!(
+        fine < 0.02 * coarse,
+        "table: {coarse:e} N per 0.01 m/s, {fine:e} per 1e-4"
+    );
+    let (coarse, fine) = (largest_step(&plain, 1e-2), largest_step(&plain, 1e-4));
+    assert!(
+        fine > 0.3 * coarse,
+        "polar: {coarse:e} N per 0.01 m/s, {fine:e} per 1e-4"
+    );
+}
+
+#[test]
+fn mach_number_comes_from_the_local_speed_and_the_speed_of_sound() {
+    // Prandtl-Glauert on: the same blade in colder air (lower speed of sound, higher Mach)
+    // makes more lift; with a huge speed of sound it is the incompressible blade.
+    let plain = bo105_blade();
+    let pg = with_section(
+        &plain,
+        Section::Analytic(AnalyticPolar {
+            prandtl_glauert: true,
+            ..polar(&plain)
+        }),
+        false,
+    );
+    let thrust = |p: &BladeProperties, a: f64| {
+        let h = HubMotion {
+            speed_of_sound: a,
+            ..hub(0.0)
+        };
+        -blade_loads(p, &h, &INFLOW, &PITCH, 0.0, 0.03, 0.2)
+            .aero_force
+            .z
+    };
+    let incompressible = thrust(&plain, 340.29);
+    assert!((thrust(&pg, 1e12) / incompressible - 1.0).abs() < 1e-12);
+    let (warm, cold) = (thrust(&pg, 340.29), thrust(&pg, 295.0));
+    // Tip Mach 0.64 at 340 m/s: the lift rises by about 1/sqrt(1 - 0.64^2 (r/R)^2) weighted
+    // outboard, some 15 to 25 %.
+    assert!(
+        warm / incompressible > 1.10 && warm / incompressible < 1.30,
+        "{warm} {incompressible}"
+    );
+    assert!(cold > warm);
+}
+
+#[test]
+fn prandtl_tip_loss_lowers_the_hover_thrust_by_the_outboard_lift_it_removes() {
+    // Hover, N = 4, lambda 0.04 at the tip: (1 - F) is significant outboard of about 0.95 R,
+    // where the lift (growing as r^2) is concentrated: a few per cent of the thrust, as a
+    // constant B = 0.97 removes (1 - B^3 ~ 9 %) in the triangular-load limit, less for the
+    // fading factor. Checked to lie between 1 % and 9 %.
+    let plain = bo105_blade();
+    let tip = with_section(&plain, Section::Analytic(polar(&plain)), true);
+    let t = |p: &BladeProperties| -loads(p, 0.0, 0.0).aero_force.z;
+    let loss = 1.0 - t(&tip) / t(&plain);
+    assert!(loss > 0.01 && loss < 0.09, "{loss}");
+}
+
+#[test]
+fn the_table_pitching_moment_reaches_the_blade_and_the_hub_moment() {
+    // The HART II section has C_m about -0.008 near zero lift (nose down): the blade's
+    // pitching moment is negative, of the order rho/2 (Omega R)^2 c^2 R C_m / 3.
+    let plain = bo105_blade();
+    let table = crate::physics::airfoil::load_table("tables/naca23012_hart2.c81", None).unwrap();
+    let tabled = with_section(&plain, Section::Table(Arc::new(table)), false);
+    let l = loads(&tabled, 0.0, 0.0);
+    let scale = 0.5 * 1.225 * (44.4f64 * 4.91).powi(2) * 0.27f64.powi(2) * 4.91 / 3.0 * 0.008;
+    assert!(
+        l.pitch_moment < 0.0
+            && l.pitch_moment.abs() < 3.0 * scale
+            && l.pitch_moment.abs() > 0.2 * scale,
+        "{} vs {scale}",
+        l.pitch_moment
+    );
+}
