@@ -4,18 +4,23 @@
 //! `cargo bench --bench model` (or `cargo xtask bench`). Groups:
 //! - `f_eval/<aircraft>`: one `Model::derivatives(x, u)` at a 40 m/s forward-flight state;
 //! - `simulate_1s/<aircraft>`: one simulated second with `integrator::simulate` at the FMU's
-//!   automatic step of each mode for a 0.01 s communication step (see [`default_step`]).
+//!   automatic step of each mode for a 0.01 s communication step (see [`default_step`]);
+//! - `f_eval_sections/<mode>/<section model>`: f of the Bo105 on its analytic polar and on the
+//!   HART II C81 table (`bo105_tables`: `airfoil_table = "tables/naca23012_hart2.c81"`), real
+//!   blades and N_V = 8, side by side in one run (issue 20's cost goal: the table at most 1.3x).
 //!
 //! Instruction counts (no criterion): `F_COUNT=<aircraft>,<N_V>,<n>` runs `n` evaluations of
 //! `Model::derivatives_into` at the same state and exits, for valgrind's callgrind; the
 //! instructions per f are the difference of two runs (n = 21000 and n = 1000) over 20 000:
-//! `F_COUNT=aw09,5,21000 valgrind --tool=callgrind target/release/deps/model-<hash>`.
+//! `F_COUNT=aw09,5,21000 valgrind --tool=callgrind target/release/deps/model-<hash>`
+//! (`bo105_tables` as the aircraft: the Bo105 on the C81 table).
 
 use criterion::{black_box, criterion_group, Criterion, SamplingMode};
 use rotorcraft::physics::frames::Vec3;
 use rotorcraft::physics::integrator::{automatic_step, simulate, StepBasis};
+use rotorcraft::physics::config::{builtin, from_toml_str};
 use rotorcraft::physics::model::body_index;
-use rotorcraft::{Controls, Model};
+use rotorcraft::{BladeMode, Controls, Model};
 use std::time::Duration;
 
 const AIRCRAFT: &[&str] = &["bo105", "aw09"];
@@ -34,9 +39,20 @@ fn modes(blades: usize) -> Vec<(String, usize)> {
     m
 }
 
+/// The built-in aircraft `aircraft`, or `bo105_tables`: the Bo105 on the HART II C81 table.
 fn load(aircraft: &str, n_v: usize) -> Model {
-    Model::load(aircraft, n_v)
-        .unwrap_or_else(|e| panic!("cannot build {aircraft} with N_V = {n_v}: {e}"))
+    let built = if aircraft == "bo105_tables" {
+        let text = builtin("bo105").unwrap().replacen(
+            "radial_stations = 10\n",
+            "radial_stations = 10\nairfoil_table = \"tables/naca23012_hart2.c81\"\n",
+            1,
+        );
+        let cfg = from_toml_str(&text, "bo105_tables").unwrap();
+        Model::new(&cfg, BladeMode::from_n_v(n_v))
+    } else {
+        Model::load(aircraft, n_v)
+    };
+    built.unwrap_or_else(|e| panic!("cannot build {aircraft} with N_V = {n_v}: {e}"))
 }
 
 fn blades(aircraft: &str) -> usize {
@@ -77,6 +93,21 @@ fn f_eval(c: &mut Criterion) {
     for aircraft in AIRCRAFT {
         let mut group = c.benchmark_group(format!("f_eval/{aircraft}"));
         for (id, n_v) in modes(blades(aircraft)) {
+            let model = load(aircraft, n_v);
+            let x = forward_flight_state(&model);
+            let u = forward_flight_controls();
+            group.bench_function(id, |b| {
+                b.iter(|| black_box(&model).derivatives(black_box(&x), black_box(&u)))
+            });
+        }
+        group.finish();
+    }
+}
+
+fn f_eval_sections(c: &mut Criterion) {
+    for (mode, n_v) in [("real", 0), ("NV=8", 8)] {
+        let mut group = c.benchmark_group(format!("f_eval_sections/{mode}"));
+        for (id, aircraft) in [("polar", "bo105"), ("c81_table", "bo105_tables")] {
             let model = load(aircraft, n_v);
             let x = forward_flight_state(&model);
             let u = forward_flight_controls();
@@ -140,7 +171,7 @@ fn count_mode(spec: &str) {
     println!("{aircraft} N_V = {n_v}: {n} evaluations, sum of u_dot {sum:e}");
 }
 
-criterion_group!(benches, f_eval, simulate_1s);
+criterion_group!(benches, f_eval, f_eval_sections, simulate_1s);
 
 fn main() {
     if let Ok(spec) = std::env::var("F_COUNT") {
