@@ -39,6 +39,8 @@ def test_archive_layout(fmu_path):
         names = set(z.namelist())
         assert {"modelDescription.xml", "binaries/linux64/Rotorcraft.so",
                 "resources/aircraft/bo105.toml", "resources/aircraft/aw09.toml",
+                "resources/aircraft/tables/naca23012_hart2.c81",
+                "resources/aircraft/tables/README.md",
                 "documentation/index.html"} <= names
         assert all(i.compress_type == zipfile.ZIP_DEFLATED for i in z.infolist())
         html = z.read("documentation/index.html").decode()

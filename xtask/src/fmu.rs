@@ -1,7 +1,8 @@
 //! `cargo xtask fmu`: build the release cdylib and pack `target/fmu/Rotorcraft.fmu`.
 //!
 //! The archive (deflate, no zip64) holds `modelDescription.xml`, `binaries/linux64/<id>.so`,
-//! `resources/aircraft/*.toml` and `documentation/index.html`, whose variable table is
+//! `resources/aircraft/*.toml`, `resources/aircraft/tables/` (airfoil tables) and
+//! `documentation/index.html`, whose variable table is
 //! generated here from the model description.
 
 use std::collections::BTreeMap;
@@ -551,6 +552,19 @@ fn pack(
             .into_owned();
         names.push(file.trim_end_matches(".toml").to_string());
         entries.push((format!("resources/aircraft/{file}"), read(p)?, 0o644));
+    }
+    // The airfoil tables the aircraft name (`airfoil_table`), with their sources and licences;
+    // the library embeds them too, so an aircraft finds them with or without these files.
+    let tables_dir = aircraft_dir.join("tables");
+    let mut tables: Vec<PathBuf> = std::fs::read_dir(&tables_dir)
+        .map_err(|e| format!("cannot list {}: {e}", tables_dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.is_file())
+        .collect();
+    tables.sort();
+    for p in &tables {
+        let file = p.file_name().expect("a file").to_string_lossy().into_owned();
+        entries.push((format!("resources/aircraft/tables/{file}"), read(p)?, 0o644));
     }
     entries.push((
         "documentation/index.html".into(),
