@@ -5,20 +5,29 @@
 //! with an error at most h^2/8 max|f''| along each axis between them (h the node spacing).
 //! Chosen over a monotone cubic for its cost (four table values and three multiply-adds per
 //! coefficient) and because it cannot overshoot a measured table near stall.
+//!
+//! The three coefficients of an airfoil share one grid ([`Grid3`]): the union of the CL, CD
+//! and CM tables' nodes, each table evaluated there by its own bilinear interpolation. On a
+//! refinement of its grid a bilinear function is reproduced exactly, so the shared grid gives
+//! each table's own interpolation (to round-off), with one interval search per axis.
 
-/// One axis: strictly increasing nodes and a uniform index map, so that finding the interval
-/// of a query costs one multiplication and at most a step or two, however uneven the nodes.
+/// One axis: strictly increasing nodes, their inverse spacings and a uniform index map, so that
+/// finding the interval of a query costs one multiplication and a step or two, however uneven
+/// the nodes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
     nodes: Vec<f64>,
+    /// 1 / (nodes[i + 1] - nodes[i]).
+    inv_width: Vec<f64>,
     /// 1 / bin width of the index map.
     inv_bin: f64,
-    /// For each bin of width <= the smallest node spacing, the interval holding its left end.
+    /// For each bin (no wider than the smallest node spacing), the interval holding a point a
+    /// hair left of its left end: never right of the interval of any query in the bin.
     map: Vec<u32>,
 }
 
-/// The most bins an index map may have (a table with a tiny node spacing falls back to
-/// walking from the nearest bin, still exact).
+/// The most bins an index map may have (a table with a tiny node spacing then walks a few
+/// steps from its bin, still exact).
 const MAX_BINS: usize = 1 << 16;
 
 impl Axis {
@@ -26,9 +35,11 @@ impl Axis {
     pub fn new(nodes: Vec<f64>) -> Axis {
         assert!(!nodes.is_empty() && nodes.windows(2).all(|w| w[0] < w[1]));
         let n = nodes.len();
+        let inv_width = nodes.windows(2).map(|w| 1.0 / (w[1] - w[0])).collect();
         if n == 1 {
             return Axis {
                 nodes,
+                inv_width,
                 inv_bin: 0.0,
                 map: vec![0],
             };
@@ -43,7 +54,7 @@ impl Axis {
         let mut map = Vec::with_capacity(bins + 1);
         let mut i = 0usize;
         for k in 0..=bins {
-            let x = nodes[0] + k as f64 / inv_bin;
+            let x = nodes[0] + (k as f64 - 1e-6) / inv_bin;
             while i + 2 < n && x >= nodes[i + 1] {
                 i += 1;
             }
@@ -51,6 +62,7 @@ impl Axis {
         }
         Axis {
             nodes,
+            inv_width,
             inv_bin,
             map,
         }
@@ -60,10 +72,11 @@ impl Axis {
         &self.nodes
     }
 
-    /// The interval (i, i + 1) holding `x` clamped to the axis, and the fraction t in [0, 1]
-    /// of the way from node i to node i + 1 (t = 0 at node i, exactly 1 at node i + 1). A
-    /// single-node axis gives (0, 0.0). NaN gives t = NaN.
-    #[inline]
+    /// The interval (i, i + 1) holding `x` clamped to the axis and the fraction t in [0, 1] of
+    /// the way from node i to node i + 1: t = 0 exactly at every node but the last, which
+    /// gives t = 1 exactly in the last interval. A single-node axis gives (0, 0.0). NaN gives
+    /// t = NaN.
+    #[inline(always)]
     pub fn locate(&self, x: f64) -> (usize, f64) {
         let n = self.nodes.len();
         if n == 1 {
@@ -73,61 +86,86 @@ impl Axis {
         let x = x.clamp(lo, hi);
         let k = (((x - lo) * self.inv_bin) as usize).min(self.map.len() - 1);
         let mut i = self.map[k] as usize;
-        // The bin may start left of node i + 1 and reach past it; with the smallest spacing
-        // as bin width one step suffices, a capped map may need more.
-        while i + 2 < n && x > self.nodes[i + 1] {
+        while i + 2 < n && x >= self.nodes[i + 1] {
             i += 1;
         }
-        while i > 0 && x < self.nodes[i] {
-            i -= 1;
-        }
-        let (a, b) = (self.nodes[i], self.nodes[i + 1]);
-        (i, (x - a) / (b - a))
+        let t = if x == hi {
+            1.0
+        } else {
+            (x - self.nodes[i]) * self.inv_width[i]
+        };
+        (i, t)
     }
 }
 
-/// A coefficient over (alpha, Mach), bilinear.
+/// The three coefficients (C_l, C_d, C_m) over (alpha, Mach), bilinear, on one grid.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Grid {
+pub struct Grid3 {
     alpha: Axis,
     mach: Axis,
-    /// values[i * n_mach + j]
-    values: Vec<f64>,
+    /// values[i * n_mach + j] at (alpha[i], mach[j]).
+    values: Vec<[f64; 3]>,
 }
 
-impl Grid {
-    /// A grid over `alpha` (any unit; the caller queries in the same) and `mach` nodes with
-    /// `values[i * mach.len() + j]`.
-    pub fn new(alpha: Vec<f64>, mach: Vec<f64>, values: Vec<f64>) -> Grid {
-        assert_eq!(values.len(), alpha.len() * mach.len());
-        Grid {
+impl Grid3 {
+    /// A grid over `alpha` (any unit; the caller queries in the same) and `mach` nodes with the
+    /// values `at(i, j)` at (alpha[i], mach[j]).
+    pub fn new(alpha: Vec<f64>, mach: Vec<f64>, at: impl Fn(usize, usize) -> [f64; 3]) -> Grid3 {
+        let values = (0..alpha.len())
+            .flat_map(|i| (0..mach.len()).map(move |j| (i, j)))
+            .map(|(i, j)| at(i, j))
+            .collect();
+        Grid3 {
             alpha: Axis::new(alpha),
             mach: Axis::new(mach),
             values,
         }
     }
 
-    pub fn mach_range(&self) -> (f64, f64) {
-        let m = self.mach.nodes();
-        (m[0], m[m.len() - 1])
-    }
-
-    /// The interpolated value at (`alpha`, `mach`), both clamped to the grid.
-    #[inline]
-    pub fn at(&self, alpha: f64, mach: f64) -> f64 {
+    /// The interpolated (C_l, C_d, C_m) at (`alpha`, `mach`), both clamped to the grid.
+    #[inline(always)]
+    pub fn at(&self, alpha: f64, mach: f64) -> [f64; 3] {
         let (i, ta) = self.alpha.locate(alpha);
         let (j, tm) = self.mach.locate(mach);
         let nm = self.mach.nodes.len();
         let j1 = (j + 1).min(nm - 1);
-        let v = &self.values;
         let row0 = i * nm;
         let row1 = row0 + nm;
+        let v = &self.values;
+        let (a0, a1, b0, b1) = (v[row0 + j], v[row1 + j], v[row0 + j1], v[row1 + j1]);
         // (1 - t) a + t b: exactly a at t = 0 and b at t = 1.
-        let lerp = |a: f64, b: f64, t: f64| (1.0 - t) * a + t * b;
-        let lo = lerp(v[row0 + j], v[row1 + j], ta);
-        let hi = lerp(v[row0 + j1], v[row1 + j1], ta);
-        lerp(lo, hi, tm)
+        let (sa, sm) = (1.0 - ta, 1.0 - tm);
+        let mut out = [0.0; 3];
+        for c in 0..3 {
+            let lo = sa * a0[c] + ta * a1[c];
+            let hi = sa * b0[c] + ta * b1[c];
+            out[c] = sm * lo + tm * hi;
+        }
+        out
     }
+}
+
+/// Bilinear interpolation of one table (`values[i * mach.len() + j]`) at (x, m), clamped, by
+/// a plain search: for building grids at load time, not for lookups.
+pub fn bilinear(alpha: &[f64], mach: &[f64], values: &[f64], x: f64, m: f64) -> f64 {
+    let bracket = |nodes: &[f64], x: f64| -> (usize, usize, f64) {
+        let n = nodes.len();
+        if n == 1 || x <= nodes[0] {
+            return (0, 0, 0.0);
+        }
+        if x >= nodes[n - 1] {
+            return (n - 1, n - 1, 0.0);
+        }
+        let i = nodes.partition_point(|&v| v <= x) - 1;
+        (i, i + 1, (x - nodes[i]) / (nodes[i + 1] - nodes[i]))
+    };
+    let (i0, i1, ta) = bracket(alpha, x);
+    let (j0, j1, tm) = bracket(mach, m);
+    let nm = mach.len();
+    let v = |i: usize, j: usize| values[i * nm + j];
+    let lo = (1.0 - ta) * v(i0, j0) + ta * v(i1, j0);
+    let hi = (1.0 - ta) * v(i0, j1) + ta * v(i1, j1);
+    (1.0 - tm) * lo + tm * hi
 }
 
 #[cfg(test)]
@@ -144,11 +182,11 @@ mod tests {
             assert!(nodes[i] <= x && x <= nodes[i + 1], "x {x}: interval {i}");
             assert!((0.0..=1.0).contains(&t));
         }
-        // Clamped outside; exact fractions at nodes.
+        // Clamped outside; t = 0 at inner nodes, 1 at the last.
         assert_eq!(axis.locate(-200.0), (0, 0.0));
         assert_eq!(axis.locate(500.0), (6, 1.0));
-        let at_node = axis.locate(0.25);
-        assert!(at_node == (3, 1.0) || at_node == (4, 0.0), "{at_node:?}");
+        assert_eq!(axis.locate(0.25), (4, 0.0));
+        assert!(axis.locate(f64::NAN).1.is_nan());
     }
 
     #[test]
@@ -156,21 +194,41 @@ mod tests {
         let alpha = vec![-180.0, -10.0, 0.0, 3.0, 180.0];
         let mach = vec![0.0, 0.5, 0.8];
         let f = |a: f64, m: f64| 0.1 + 0.01 * a - 0.3 * m + 0.02 * a * m;
-        let values: Vec<f64> = alpha
-            .iter()
-            .flat_map(|&a| mach.iter().map(move |&m| f(a, m)))
-            .collect();
-        let g = Grid::new(alpha.clone(), mach.clone(), values.clone());
-        for (i, &a) in alpha.iter().enumerate() {
-            for (j, &m) in mach.iter().enumerate() {
-                assert_eq!(g.at(a, m), values[i * 3 + j]);
+        let g = Grid3::new(alpha.clone(), mach.clone(), |i, j| {
+            let v = f(alpha[i], mach[j]);
+            [v, 2.0 * v, -v]
+        });
+        for &a in &alpha {
+            for &m in &mach {
+                let v = f(a, m);
+                assert_eq!(g.at(a, m), [v, 2.0 * v, -v]);
             }
         }
         for (a, m) in [(-50.0, 0.3), (1.7, 0.71), (100.0, 0.05)] {
-            assert!((g.at(a, m) - f(a, m)).abs() < 1e-12);
+            assert!((g.at(a, m)[0] - f(a, m)).abs() < 1e-12);
+            assert!((g.at(a, m)[1] - 2.0 * f(a, m)).abs() < 1e-12);
         }
         // Clamped in Mach: beyond the last Mach number the value of the last.
         assert_eq!(g.at(3.0, 0.95), g.at(3.0, 0.8));
         assert_eq!(g.at(3.0, -0.1), g.at(3.0, 0.0));
+    }
+
+    #[test]
+    fn a_refined_grid_reproduces_the_coarse_interpolation() {
+        let (alpha, mach) = (vec![-180.0, 0.0, 10.0, 180.0], vec![0.2, 0.7]);
+        let values = vec![0.0, 0.1, 0.5, 0.6, 1.2, 0.9, 0.0, 0.1];
+        let fine_alpha = vec![-180.0, -90.0, 0.0, 2.5, 10.0, 77.0, 180.0];
+        let fine_mach = vec![0.0, 0.2, 0.45, 0.7, 0.9];
+        let g = Grid3::new(fine_alpha.clone(), fine_mach.clone(), |i, j| {
+            let v = bilinear(&alpha, &mach, &values, fine_alpha[i], fine_mach[j]);
+            [v, v, v]
+        });
+        for k in 0..=720 {
+            let a = -180.0 + 0.5 * k as f64;
+            for m in [0.0, 0.3, 0.5, 0.69, 1.0] {
+                let coarse = bilinear(&alpha, &mach, &values, a, m);
+                assert!((g.at(a, m)[0] - coarse).abs() < 1e-14, "{a} {m}");
+            }
+        }
     }
 }

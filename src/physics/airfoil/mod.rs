@@ -19,7 +19,7 @@ pub mod tip_loss;
 
 use crate::physics::frames::{reverse_flow_angle, wrap_pi};
 use c81::{CoefficientTable, C81};
-use grid::Grid;
+use grid::Grid3;
 use std::sync::Arc;
 
 /// Section coefficients at one (alpha, Mach).
@@ -89,17 +89,16 @@ impl AnalyticPolar {
     }
 }
 
-/// A C81 airfoil ready for lookup: its three tables as [`Grid`]s in degrees.
+/// A C81 airfoil ready for lookup: its three tables on one shared grid ([`Grid3`]) in
+/// radians.
 #[derive(Clone, PartialEq)]
 pub struct AirfoilTable {
     /// Where it came from (a path or a built-in table name).
     pub source: String,
     pub title: String,
-    cl: Grid,
-    cd: Grid,
-    cm: Grid,
-    /// The Mach range the three tables share (the narrowest); outside it the values are those
-    /// at its ends.
+    grid: Grid3,
+    /// The Mach range the three tables share (the narrowest); outside a table's own range its
+    /// values are those at its ends.
     pub mach_range: (f64, f64),
 }
 
@@ -110,36 +109,41 @@ impl std::fmt::Debug for AirfoilTable {
 }
 
 impl AirfoilTable {
-    /// Precompute the lookup of a (validated) C81 airfoil.
+    /// Precompute the lookup of a (validated) C81 airfoil: the union of the three tables'
+    /// angle and Mach nodes, each table interpolated there (exactly: a bilinear function on a
+    /// refinement of its grid), angles converted to rad.
     pub fn new(c81: &C81, source: &str) -> AirfoilTable {
-        let grid =
-            |t: &CoefficientTable| Grid::new(t.alpha.clone(), t.mach.clone(), t.values.clone());
-        let (cl, cd, cm) = (grid(&c81.cl), grid(&c81.cd), grid(&c81.cm));
-        let ranges = [cl.mach_range(), cd.mach_range(), cm.mach_range()];
+        let tables = [&c81.cl, &c81.cd, &c81.cm];
+        let union = |pick: fn(&CoefficientTable) -> &Vec<f64>| {
+            let mut all: Vec<f64> = tables.iter().flat_map(|t| pick(t).iter().copied()).collect();
+            all.sort_by(f64::total_cmp);
+            all.dedup();
+            all
+        };
+        let (alpha_deg, mach) = (union(|t| &t.alpha), union(|t| &t.mach));
+        let range = |t: &CoefficientTable| (t.mach[0], t.mach[t.mach.len() - 1]);
         let mach_range = (
-            ranges.iter().map(|r| r.0).fold(f64::NEG_INFINITY, f64::max),
-            ranges.iter().map(|r| r.1).fold(f64::INFINITY, f64::min),
+            tables.iter().map(|t| range(t).0).fold(f64::NEG_INFINITY, f64::max),
+            tables.iter().map(|t| range(t).1).fold(f64::INFINITY, f64::min),
         );
+        let alpha_rad = alpha_deg.iter().map(|a| a.to_radians()).collect();
+        let grid = Grid3::new(alpha_rad, mach.clone(), |i, j| {
+            tables.map(|t| grid::bilinear(&t.alpha, &t.mach, &t.values, alpha_deg[i], mach[j]))
+        });
         AirfoilTable {
             source: source.to_string(),
             title: c81.title.clone(),
-            cl,
-            cd,
-            cm,
+            grid,
             mach_range,
         }
     }
 
-    /// C_l, C_d, C_m at `alpha` (rad, any value: wrapped into (-180, 180] deg) and `mach`
-    /// (clamped to each table's Mach range).
+    /// C_l, C_d, C_m at `alpha` (rad, any value: wrapped into (-pi, pi]) and `mach` (clamped
+    /// to each table's Mach range).
     #[inline]
     pub fn coefficients(&self, alpha: f64, mach: f64) -> Coefficients {
-        let a = wrap_pi(alpha).to_degrees();
-        Coefficients {
-            cl: self.cl.at(a, mach),
-            cd: self.cd.at(a, mach),
-            cm: self.cm.at(a, mach),
-        }
+        let [cl, cd, cm] = self.grid.at(wrap_pi(alpha), mach);
+        Coefficients { cl, cd, cm }
     }
 }
 
