@@ -16,6 +16,10 @@
 /// the nodes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
+    /// First and last node, and the index of the last interval (n - 2; 0 for one node).
+    lo: f64,
+    hi: f64,
+    last: usize,
     nodes: Vec<f64>,
     /// 1 / (nodes[i + 1] - nodes[i]).
     inv_width: Vec<f64>,
@@ -24,6 +28,38 @@ pub struct Axis {
     /// For each bin (no wider than the smallest node spacing), the interval holding a point a
     /// hair left of its left end: never right of the interval of any query in the bin.
     map: Vec<u32>,
+    /// Equally spaced nodes (to 1e-9 of the spacing): the interval is the integer part of
+    /// (x - x_0) / h, without the map.
+    uniform: bool,
+}
+
+/// The nodes of a uniform lattice of spacing equal to the smallest spacing of `nodes`, from the
+/// first node to the last, if every node lies on it (to 1e-9 of the spacing) and it has at
+/// most 4096 nodes; else `nodes` unchanged. Interpolating linearly on the lattice the values a
+/// linear interpolation on `nodes` gives there reproduces it exactly (a refinement), and the
+/// lattice's lookup is the cheap uniform one.
+pub fn uniform_refinement(nodes: &[f64]) -> Vec<f64> {
+    let n = nodes.len();
+    if n < 3 {
+        return nodes.to_vec();
+    }
+    let h = nodes
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::INFINITY, f64::min);
+    let lo = nodes[0];
+    let count = ((nodes[n - 1] - lo) / h).round();
+    let on_lattice = nodes.iter().all(|&x| {
+        let k = (x - lo) / h;
+        (k - k.round()).abs() < 1e-9
+    });
+    if !on_lattice || count > 4096.0 {
+        return nodes.to_vec();
+    }
+    let count = count as usize;
+    let mut out: Vec<f64> = (0..count).map(|k| lo + k as f64 * h).collect();
+    out.push(nodes[n - 1]);
+    out
 }
 
 /// The most bins an index map may have (a table with a tiny node spacing then walks a few
@@ -36,15 +72,37 @@ impl Axis {
         assert!(!nodes.is_empty() && nodes.windows(2).all(|w| w[0] < w[1]));
         let n = nodes.len();
         let inv_width = nodes.windows(2).map(|w| 1.0 / (w[1] - w[0])).collect();
+        let (lo, hi, last) = (nodes[0], nodes[n - 1], n.saturating_sub(2));
         if n == 1 {
             return Axis {
+                lo,
+                hi,
+                last,
                 nodes,
                 inv_width,
                 inv_bin: 0.0,
                 map: vec![0],
+                uniform: false,
             };
         }
         let span = nodes[n - 1] - nodes[0];
+        let h = span / (n - 1) as f64;
+        let uniform = nodes
+            .iter()
+            .enumerate()
+            .all(|(i, &x)| (x - (nodes[0] + i as f64 * h)).abs() < 1e-9 * h);
+        if uniform {
+            return Axis {
+                lo,
+                hi,
+                last,
+                nodes,
+                inv_width,
+                inv_bin: 1.0 / h,
+                map: Vec::new(),
+                uniform,
+            };
+        }
         let min_step = nodes
             .windows(2)
             .map(|w| w[1] - w[0])
@@ -61,10 +119,14 @@ impl Axis {
             map.push(i as u32);
         }
         Axis {
+            lo,
+            hi,
+            last,
             nodes,
             inv_width,
             inv_bin,
             map,
+            uniform,
         }
     }
 
@@ -73,20 +135,27 @@ impl Axis {
     }
 
     /// The interval (i, i + 1) holding `x` clamped to the axis and the fraction t in [0, 1] of
-    /// the way from node i to node i + 1: t = 0 exactly at every node but the last, which
-    /// gives t = 1 exactly in the last interval. A single-node axis gives (0, 0.0). NaN gives
-    /// t = NaN.
+    /// the way from node i to node i + 1: on uneven nodes t = 0 exactly at every node but the
+    /// last, which gives t = 1 exactly in the last interval (uniform nodes: to round-off,
+    /// 1e-13). A single-node axis gives (0, 0.0). NaN gives t = NaN.
     #[inline(always)]
     pub fn locate(&self, x: f64) -> (usize, f64) {
-        let n = self.nodes.len();
-        if n == 1 {
+        let (lo, hi) = (self.lo, self.hi);
+        // NaN stays NaN through max/min's other operand order: (NaN).max(lo) is lo, so test.
+        let x = if x.is_nan() { x } else { x.max(lo).min(hi) };
+        if self.uniform {
+            // Nodes at lo + i h to round-off: at a node t is 0 or 1 to round-off.
+            let u = (x - lo) * self.inv_bin;
+            let i = (u as usize).min(self.last);
+            let t = if x == hi { 1.0 } else { u - i as f64 };
+            return (i, t);
+        }
+        if self.last == 0 && self.nodes.len() == 1 {
             return (0, 0.0);
         }
-        let (lo, hi) = (self.nodes[0], self.nodes[n - 1]);
-        let x = x.clamp(lo, hi);
         let k = (((x - lo) * self.inv_bin) as usize).min(self.map.len() - 1);
         let mut i = self.map[k] as usize;
-        while i + 2 < n && x >= self.nodes[i + 1] {
+        while i < self.last && x >= self.nodes[i + 1] {
             i += 1;
         }
         let t = if x == hi {
@@ -103,21 +172,28 @@ impl Axis {
 pub struct Grid3 {
     alpha: Axis,
     mach: Axis,
-    /// values[i * n_mach + j] at (alpha[i], mach[j]).
-    values: Vec<[f64; 3]>,
+    /// Number of Mach nodes (at least 2: a single Mach number is stored twice, 1 apart).
+    n_mach: usize,
+    /// values[(i * n_mach + j) * 3 + c], coefficient c at (alpha[i], mach[j]).
+    values: Vec<f64>,
 }
 
 impl Grid3 {
-    /// A grid over `alpha` (any unit; the caller queries in the same) and `mach` nodes with the
-    /// values `at(i, j)` at (alpha[i], mach[j]).
+    /// A grid over `alpha` (at least 2 nodes, any unit; the caller queries in the same) and
+    /// `mach` nodes with the values `at(i, j)` at (alpha[i], mach[j]).
     pub fn new(alpha: Vec<f64>, mach: Vec<f64>, at: impl Fn(usize, usize) -> [f64; 3]) -> Grid3 {
+        assert!(alpha.len() >= 2 && !mach.is_empty());
+        let single = mach.len() == 1;
+        let mach = if single { vec![mach[0], mach[0] + 1.0] } else { mach };
+        let n_mach = mach.len();
         let values = (0..alpha.len())
-            .flat_map(|i| (0..mach.len()).map(move |j| (i, j)))
-            .map(|(i, j)| at(i, j))
+            .flat_map(|i| (0..n_mach).map(move |j| (i, j)))
+            .flat_map(|(i, j)| at(i, if single { 0 } else { j }))
             .collect();
         Grid3 {
             alpha: Axis::new(alpha),
             mach: Axis::new(mach),
+            n_mach,
             values,
         }
     }
@@ -127,21 +203,19 @@ impl Grid3 {
     pub fn at(&self, alpha: f64, mach: f64) -> [f64; 3] {
         let (i, ta) = self.alpha.locate(alpha);
         let (j, tm) = self.mach.locate(mach);
-        let nm = self.mach.nodes.len();
-        let j1 = (j + 1).min(nm - 1);
-        let row0 = i * nm;
-        let row1 = row0 + nm;
-        let v = &self.values;
-        let (a0, a1, b0, b1) = (v[row0 + j], v[row1 + j], v[row0 + j1], v[row1 + j1]);
-        // (1 - t) a + t b: exactly a at t = 0 and b at t = 1.
+        let row = 3 * self.n_mach;
+        let base = i * row + 3 * j;
+        // The cell's four corners: [base, base + 3] and one row on.
+        let cell = &self.values[base..base + row + 6];
         let (sa, sm) = (1.0 - ta, 1.0 - tm);
-        let mut out = [0.0; 3];
-        for c in 0..3 {
-            let lo = sa * a0[c] + ta * a1[c];
-            let hi = sa * b0[c] + ta * b1[c];
-            out[c] = sm * lo + tm * hi;
-        }
-        out
+        // (1 - t) a + t b: exactly a at t = 0 and b at t = 1.
+        let (a0, b0) = (&cell[..6], &cell[row..row + 6]);
+        let lerp2 = |c: usize| {
+            let lo = sa * a0[c] + ta * b0[c];
+            let hi = sa * a0[3 + c] + ta * b0[3 + c];
+            sm * lo + tm * hi
+        };
+        [lerp2(0), lerp2(1), lerp2(2)]
     }
 }
 
@@ -211,6 +285,25 @@ mod tests {
         // Clamped in Mach: beyond the last Mach number the value of the last.
         assert_eq!(g.at(3.0, 0.95), g.at(3.0, 0.8));
         assert_eq!(g.at(3.0, -0.1), g.at(3.0, 0.0));
+    }
+
+    #[test]
+    fn uniform_axes_locate_like_the_index_map() {
+        let nodes: Vec<f64> = (0..=360).map(|k| (-180.0 + k as f64).to_radians()).collect();
+        let axis = Axis::new(nodes.clone());
+        assert!(axis.uniform);
+        for k in 0..=7200 {
+            let x = (-180.0 + 0.05 * k as f64).to_radians();
+            let (i, t) = axis.locate(x);
+            assert!(nodes[i] - 1e-12 <= x && x <= nodes[i + 1] + 1e-12, "x {x}: {i}");
+            assert!((x - (nodes[i] + t * (nodes[i + 1] - nodes[i]))).abs() < 1e-12);
+        }
+        assert_eq!(axis.locate(10.0), (359, 1.0));
+        assert_eq!(
+            uniform_refinement(&[-180.0, -174.0, 0.0, 2.0, 180.0]).len(),
+            181
+        );
+        assert_eq!(uniform_refinement(&[0.0, 0.2, 0.35, 1.0]).len(), 4);
     }
 
     #[test]

@@ -110,8 +110,10 @@ impl std::fmt::Debug for AirfoilTable {
 
 impl AirfoilTable {
     /// Precompute the lookup of a (validated) C81 airfoil: the union of the three tables'
-    /// angle and Mach nodes, each table interpolated there (exactly: a bilinear function on a
-    /// refinement of its grid), angles converted to rad.
+    /// angle and Mach nodes, refined to a uniform lattice where the nodes lie on one
+    /// ([`grid::uniform_refinement`]: the HART II table's integer degrees and tenths of Mach),
+    /// each table interpolated there (exactly: a bilinear function on a refinement of its
+    /// grid), angles converted to rad.
     pub fn new(c81: &C81, source: &str) -> AirfoilTable {
         let tables = [&c81.cl, &c81.cd, &c81.cm];
         let union = |pick: fn(&CoefficientTable) -> &Vec<f64>| {
@@ -120,7 +122,8 @@ impl AirfoilTable {
             all.dedup();
             all
         };
-        let (alpha_deg, mach) = (union(|t| &t.alpha), union(|t| &t.mach));
+        let alpha_deg = grid::uniform_refinement(&union(|t| &t.alpha));
+        let mach = grid::uniform_refinement(&union(|t| &t.mach));
         let range = |t: &CoefficientTable| (t.mach[0], t.mach[t.mach.len() - 1]);
         let mach_range = (
             tables.iter().map(|t| range(t).0).fold(f64::NEG_INFINITY, f64::max),

@@ -10,7 +10,7 @@
 //! weight in the flap equation and in the inertial hub loads; radial (yawed-flow) velocity in the
 //! section aerodynamics.
 
-use crate::physics::airfoil::{tip_loss::prandtl_factor, Section};
+use crate::physics::airfoil::{tip_loss::prandtl_factor, Coefficients, Section};
 use crate::physics::fast_math::{self, x2::F64x2, x2::Mask2};
 use crate::physics::frames::Vec3;
 
@@ -382,12 +382,17 @@ struct SectionInputs<'a> {
 }
 
 /// One element with a general section model: (s, dF_n, dF_t, dM_p) as [`element`] gives the
-/// first three, with C_l, C_d, C_m from `env.aero` at the element's angle of attack and Mach
+/// first three, with C_l, C_d, C_m from `section` at the element's angle of attack and Mach
 /// number |U| / a, and the pitching moment dM_p = |U|^2 c^2 C_m w (all divided by rho/2).
 /// Lift is zero on the drag-only stations, times Prandtl's factor at x = r/R with the
 /// element's inflow angle atan(|U_P| / |U_T|) when that is on.
-#[inline]
-fn element_sections(st: &Station, c: &ElementInputs, env: &SectionInputs) -> [f64; 4] {
+#[inline(always)]
+fn element_sections(
+    st: &Station,
+    c: &ElementInputs,
+    env: &SectionInputs,
+    section: impl Fn(f64, f64) -> Coefficients,
+) -> [f64; 4] {
     let s = st.r - c.e;
     let v_i = c.vi0 + st.r * c.vi1;
     let u_t = c.ut0 + s * c.ut1;
@@ -395,10 +400,7 @@ fn element_sections(st: &Station, c: &ElementInputs, env: &SectionInputs) -> [f6
     let phi = fast_math::atan2(u_p, u_t);
     let alpha = c.cyclic + st.twist - phi;
     let speed = (u_t * u_t + u_p * u_p).sqrt();
-    let co = env
-        .aero
-        .section
-        .coefficients(alpha, speed * env.inv_speed_of_sound);
+    let co = section(alpha, speed * env.inv_speed_of_sound);
     let mut cl = if st.lifting { co.cl } else { 0.0 };
     if let Some(blades) = env.aero.prandtl_blades {
         // The inflow angle to the disc plane, folded into [0, pi/2] (reverse flow too).
@@ -416,11 +418,28 @@ fn element_sections(st: &Station, c: &ElementInputs, env: &SectionInputs) -> [f6
 }
 
 /// [`element_sums`] with a general section model: [F_n, F_t, sum s dF_n, sum s dF_t, M_p] /
-/// (rho/2), station by station.
-fn element_sums_sections(stations: &[Station], c: &ElementInputs, env: &SectionInputs) -> [f64; 5] {
+/// (rho/2), station by station; the section kind chosen once per blade.
+fn element_sums_sections(
+    stations: &[Station],
+    c: &ElementInputs,
+    env: &SectionInputs,
+) -> [f64; 5] {
+    match &env.aero.section {
+        Section::Table(t) => sums_of(stations, c, env, |a, m| t.coefficients(a, m)),
+        Section::Analytic(p) => sums_of(stations, c, env, |a, m| p.coefficients(a, m)),
+    }
+}
+
+#[inline(always)]
+fn sums_of(
+    stations: &[Station],
+    c: &ElementInputs,
+    env: &SectionInputs,
+    section: impl Fn(f64, f64) -> Coefficients + Copy,
+) -> [f64; 5] {
     let mut sums = [0.0; 5];
     for st in stations {
-        let [s, dn, dt, dm] = element_sections(st, c, env);
+        let [s, dn, dt, dm] = element_sections(st, c, env, section);
         sums[0] += dn;
         sums[1] += dt;
         sums[2] += s * dn;

@@ -160,7 +160,8 @@ fn a_table_of_the_analytic_polar_gives_the_analytic_element_loads_within_its_int
             };
             for st in &plain.stations {
                 let (s, dn, dt) = element(st, &c);
-                let [s2, dn2, dt2, dm2] = element_sections(st, &c, &env);
+                let [s2, dn2, dt2, dm2] =
+                    element_sections(st, &c, &env, |a, m| aero.section.coefficients(a, m));
                 let u_t = c.ut0 + s * c.ut1;
                 let u_p = c.up0 + s * c.up1 - c.n_z * (c.vi0 + st.r * c.vi1);
                 let a = (c.cyclic + st.twist - fast_math::atan2(u_p, u_t)).to_degrees();
