@@ -3,7 +3,8 @@
 - Rigid-body derivatives and eigenvalues against Padfield's Helisim Bo105: the classical
   linearization (N_V = 8, quasi-static reduction to [u w q theta v p phi r]) at hover and 80 kt,
   with the default (moment-forced Pitt-Peters) inflow and the thrust-forced one.
-- Trim 0 to 100 kt against the Bo105 flight test of Padfield's chapter 4.
+- Trim 0 to 100 kt against the Bo105 flight test of Padfield's chapter 4, and the power and
+  pedal with airfoil tables, compressibility, tip loss and hub drag (airfoil_effects.py).
 
 Sources (numbers below, each with its own):
 - Helisim: G. D. Padfield, "Helicopter Flight Dynamics", 2nd ed. (2007), Appendix 4B, the Bo105
@@ -24,11 +25,13 @@ import tomllib
 import matplotlib.pyplot as plt
 import numpy as np
 
+import airfoil_effects
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 N_V = 8
 SPEEDS_KT = (0.0, 80.0)
 TRIM_KT = list(range(0, 101, 10))
-RUNS = 2 * len(SPEEDS_KT) + 1 + len(TRIM_KT) + 4  # progress steps
+RUNS = 2 * len(SPEEDS_KT) + 1 + len(TRIM_KT) + 4 + airfoil_effects.runs(TRIM_KT)  # progress
 
 # Helisim Bo105 derivatives (Padfield's A matrices, the entries below): entries of the system
 # matrix, Ixz coupling inside (tests/validation.rs checks it). name: (hover, 80 kt, row, column)
@@ -415,7 +418,8 @@ def trim_gaps(study, model, progress):
         f"drive train that is a drag of {drag:.0f} N at that speed, a flat-plate area of "
         f"{area:.2f} m^2 on top of the fuselage's {area_fuselage:.2f} m^2 (Padfield's "
         "polynomial at alpha = 0). No Bo105 drag figure beyond Padfield's was found, so the "
-        "drag was not raised. The model is incompressible; the advancing tip Mach number is "
+        "drag was not raised. The built-in Bo105 is on the incompressible analytic polar (the "
+        "table, compressibility, tip-loss and hub-drag variants follow); the advancing tip Mach number is "
         f"{tip_mach:.2f} there. Tail-rotor collective: {tr_hover:+.1f} deg at {v_tr:.0f} kt "
         f"and {tr_fast:+.1f} deg at {v_trf:.0f} kt. Above 60 kt the tail rotor's thrust "
         "follows the main-rotor torque, which the measured power puts "
@@ -504,6 +508,7 @@ def trim_against_flight_test(study, progress):
         table=(["quantity", "mean |model - test|", "largest", "goal", "met"], rows),
         images=[image])
     trim_gaps(study, model, progress)
+    airfoil_effects.run(study, progress, bo105_variant, FLIGHT_TEST, TRIM_KT, N_V, model)
     verdict = ("all within the goals" if not misses else "outside the goals: " + ", ".join(misses)
                ) + "."
     study.report.claim("7 (validation)", "Bo105 trim 0 to 100 kt against the flight test "
