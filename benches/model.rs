@@ -16,9 +16,9 @@
 //! (`bo105_tables` as the aircraft: the Bo105 on the C81 table).
 
 use criterion::{black_box, criterion_group, Criterion, SamplingMode};
+use rotorcraft::physics::config::{builtin, from_toml_str};
 use rotorcraft::physics::frames::Vec3;
 use rotorcraft::physics::integrator::{automatic_step, simulate, StepBasis};
-use rotorcraft::physics::config::{builtin, from_toml_str};
 use rotorcraft::physics::model::body_index;
 use rotorcraft::{BladeMode, Controls, Model};
 use std::time::Duration;

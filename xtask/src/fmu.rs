@@ -563,7 +563,11 @@ fn pack(
         .collect();
     tables.sort();
     for p in &tables {
-        let file = p.file_name().expect("a file").to_string_lossy().into_owned();
+        let file = p
+            .file_name()
+            .expect("a file")
+            .to_string_lossy()
+            .into_owned();
         entries.push((format!("resources/aircraft/tables/{file}"), read(p)?, 0o644));
     }
     entries.push((

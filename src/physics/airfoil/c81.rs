@@ -167,7 +167,7 @@ fn header(line: &str) -> Option<(String, [usize; 6])> {
         }
     };
     let counts: [usize; 6] = counts.try_into().ok()?;
-    if counts.iter().any(|&c| c == 0) {
+    if counts.contains(&0) {
         return None;
     }
     Some((title.to_string(), counts))

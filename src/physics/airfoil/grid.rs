@@ -184,7 +184,11 @@ impl Grid3 {
     pub fn new(alpha: Vec<f64>, mach: Vec<f64>, at: impl Fn(usize, usize) -> [f64; 3]) -> Grid3 {
         assert!(alpha.len() >= 2 && !mach.is_empty());
         let single = mach.len() == 1;
-        let mach = if single { vec![mach[0], mach[0] + 1.0] } else { mach };
+        let mach = if single {
+            vec![mach[0], mach[0] + 1.0]
+        } else {
+            mach
+        };
         let n_mach = mach.len();
         let values = (0..alpha.len())
             .flat_map(|i| (0..n_mach).map(move |j| (i, j)))
@@ -289,13 +293,18 @@ mod tests {
 
     #[test]
     fn uniform_axes_locate_like_the_index_map() {
-        let nodes: Vec<f64> = (0..=360).map(|k| (-180.0 + k as f64).to_radians()).collect();
+        let nodes: Vec<f64> = (0..=360)
+            .map(|k| (-180.0 + k as f64).to_radians())
+            .collect();
         let axis = Axis::new(nodes.clone());
         assert!(axis.uniform);
         for k in 0..=7200 {
             let x = (-180.0 + 0.05 * k as f64).to_radians();
             let (i, t) = axis.locate(x);
-            assert!(nodes[i] - 1e-12 <= x && x <= nodes[i + 1] + 1e-12, "x {x}: {i}");
+            assert!(
+                nodes[i] - 1e-12 <= x && x <= nodes[i + 1] + 1e-12,
+                "x {x}: {i}"
+            );
             assert!((x - (nodes[i] + t * (nodes[i + 1] - nodes[i]))).abs() < 1e-12);
         }
         assert_eq!(axis.locate(10.0), (359, 1.0));

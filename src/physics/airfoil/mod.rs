@@ -117,7 +117,10 @@ impl AirfoilTable {
     pub fn new(c81: &C81, source: &str) -> AirfoilTable {
         let tables = [&c81.cl, &c81.cd, &c81.cm];
         let union = |pick: fn(&CoefficientTable) -> &Vec<f64>| {
-            let mut all: Vec<f64> = tables.iter().flat_map(|t| pick(t).iter().copied()).collect();
+            let mut all: Vec<f64> = tables
+                .iter()
+                .flat_map(|t| pick(t).iter().copied())
+                .collect();
             all.sort_by(f64::total_cmp);
             all.dedup();
             all
@@ -126,8 +129,14 @@ impl AirfoilTable {
         let mach = grid::uniform_refinement(&union(|t| &t.mach));
         let range = |t: &CoefficientTable| (t.mach[0], t.mach[t.mach.len() - 1]);
         let mach_range = (
-            tables.iter().map(|t| range(t).0).fold(f64::NEG_INFINITY, f64::max),
-            tables.iter().map(|t| range(t).1).fold(f64::INFINITY, f64::min),
+            tables
+                .iter()
+                .map(|t| range(t).0)
+                .fold(f64::NEG_INFINITY, f64::max),
+            tables
+                .iter()
+                .map(|t| range(t).1)
+                .fold(f64::INFINITY, f64::min),
         );
         let alpha_rad = alpha_deg.iter().map(|a| a.to_radians()).collect();
         let grid = Grid3::new(alpha_rad, mach.clone(), |i, j| {

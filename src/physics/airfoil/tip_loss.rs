@@ -15,7 +15,7 @@ use std::f64::consts::FRAC_2_PI;
 /// the root). Never NaN for finite x in (0, 1] and phi >= 0.
 #[inline]
 pub fn prandtl_factor(blades: f64, x: f64, phi: f64) -> f64 {
-    if !(phi > 0.0) {
+    if phi.is_nan() || phi <= 0.0 {
         return 1.0;
     }
     let f = 0.5 * blades * (1.0 - x).max(0.0) / (x * phi);

@@ -419,11 +419,7 @@ fn element_sections(
 
 /// [`element_sums`] with a general section model: [F_n, F_t, sum s dF_n, sum s dF_t, M_p] /
 /// (rho/2), station by station; the section kind chosen once per blade.
-fn element_sums_sections(
-    stations: &[Station],
-    c: &ElementInputs,
-    env: &SectionInputs,
-) -> [f64; 5] {
+fn element_sums_sections(stations: &[Station], c: &ElementInputs, env: &SectionInputs) -> [f64; 5] {
     match &env.aero.section {
         Section::Table(t) => sums_of(stations, c, env, |a, m| t.coefficients(a, m)),
         Section::Analytic(p) => sums_of(stations, c, env, |a, m| p.coefficients(a, m)),
