@@ -145,15 +145,17 @@ impl Axis {
         let x = if x.is_nan() { x } else { x.max(lo).min(hi) };
         if self.uniform {
             // Nodes at lo + i h to round-off: at a node t is 0 or 1 to round-off.
+            // u32, not usize: the unsigned 64-bit conversions cost several instructions each
+            // way on x86-64 (u is in [0, n - 1], n < 2^32).
             let u = (x - lo) * self.inv_bin;
-            let i = (u as usize).min(self.last);
-            let t = if x == hi { 1.0 } else { u - i as f64 };
-            return (i, t);
+            let i = (u as u32).min(self.last as u32);
+            let t = if x == hi { 1.0 } else { u - f64::from(i) };
+            return (i as usize, t);
         }
         if self.last == 0 && self.nodes.len() == 1 {
             return (0, 0.0);
         }
-        let k = (((x - lo) * self.inv_bin) as usize).min(self.map.len() - 1);
+        let k = (((x - lo) * self.inv_bin) as u32 as usize).min(self.map.len() - 1);
         let mut i = self.map[k] as usize;
         while i < self.last && x >= self.nodes[i + 1] {
             i += 1;
