@@ -15,7 +15,8 @@
 //! `F_COUNT=aw09,5,21000 valgrind --tool=callgrind target/release/deps/model-<hash>`
 //! (`bo105_tables` as the aircraft: the Bo105 on the C81 table).
 
-use criterion::{black_box, criterion_group, Criterion, SamplingMode};
+use criterion::measurement::WallTime;
+use criterion::{black_box, criterion_group, BenchmarkGroup, Criterion, SamplingMode};
 use rotorcraft::physics::config::{builtin, from_toml_str};
 use rotorcraft::physics::frames::Vec3;
 use rotorcraft::physics::integrator::{automatic_step, simulate, StepBasis};
@@ -93,27 +94,26 @@ fn f_eval(c: &mut Criterion) {
     for aircraft in AIRCRAFT {
         let mut group = c.benchmark_group(format!("f_eval/{aircraft}"));
         for (id, n_v) in modes(blades(aircraft)) {
-            let model = load(aircraft, n_v);
-            let x = forward_flight_state(&model);
-            let u = forward_flight_controls();
-            group.bench_function(id, |b| {
-                b.iter(|| black_box(&model).derivatives(black_box(&x), black_box(&u)))
-            });
+            bench_f(&mut group, &id, &load(aircraft, n_v));
         }
         group.finish();
     }
+}
+
+/// One f evaluation of `model` at the forward-flight state, as benchmark `id` of `group`.
+fn bench_f(group: &mut BenchmarkGroup<'_, WallTime>, id: &str, model: &Model) {
+    let x = forward_flight_state(model);
+    let u = forward_flight_controls();
+    group.bench_function(id, |b| {
+        b.iter(|| black_box(model).derivatives(black_box(&x), black_box(&u)))
+    });
 }
 
 fn f_eval_sections(c: &mut Criterion) {
     for (mode, n_v) in [("real", 0), ("NV=8", 8)] {
         let mut group = c.benchmark_group(format!("f_eval_sections/{mode}"));
         for (id, aircraft) in [("polar", "bo105"), ("c81_table", "bo105_tables")] {
-            let model = load(aircraft, n_v);
-            let x = forward_flight_state(&model);
-            let u = forward_flight_controls();
-            group.bench_function(id, |b| {
-                b.iter(|| black_box(&model).derivatives(black_box(&x), black_box(&u)))
-            });
+            bench_f(&mut group, id, &load(aircraft, n_v));
         }
         group.finish();
     }

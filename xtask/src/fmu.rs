@@ -534,40 +534,20 @@ fn pack(
         ),
     ];
     let aircraft_dir = root.join("aircraft");
-    let mut tomls: Vec<PathBuf> = std::fs::read_dir(&aircraft_dir)
-        .map_err(|e| format!("cannot list {}: {e}", aircraft_dir.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    tomls.sort();
+    let tomls = files_in(&aircraft_dir, |p| {
+        p.extension().is_some_and(|x| x == "toml")
+    })?;
     if tomls.is_empty() {
         return Err(format!("no aircraft in {}", aircraft_dir.display()));
     }
     let mut names = Vec::new();
-    for p in &tomls {
-        let file = p
-            .file_name()
-            .expect("a file")
-            .to_string_lossy()
-            .into_owned();
+    for (p, file) in &tomls {
         names.push(file.trim_end_matches(".toml").to_string());
         entries.push((format!("resources/aircraft/{file}"), read(p)?, 0o644));
     }
     // The airfoil tables the aircraft name (`airfoil_table`), with their sources and licences;
     // the library embeds them too, so an aircraft finds them with or without these files.
-    let tables_dir = aircraft_dir.join("tables");
-    let mut tables: Vec<PathBuf> = std::fs::read_dir(&tables_dir)
-        .map_err(|e| format!("cannot list {}: {e}", tables_dir.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.is_file())
-        .collect();
-    tables.sort();
-    for p in &tables {
-        let file = p
-            .file_name()
-            .expect("a file")
-            .to_string_lossy()
-            .into_owned();
+    for (p, file) in &files_in(&aircraft_dir.join("tables"), |p| p.is_file())? {
         entries.push((format!("resources/aircraft/tables/{file}"), read(p)?, 0o644));
     }
     entries.push((
@@ -577,6 +557,27 @@ fn pack(
     ));
 
     write_fmu(ctx, &d.model_identifier, &entries)
+}
+
+/// The entries of `dir` that `keep` accepts, sorted: (path, file name).
+fn files_in(dir: &Path, keep: impl Fn(&Path) -> bool) -> Result<Vec<(PathBuf, String)>, String> {
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| format!("cannot list {}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| keep(p))
+        .collect();
+    paths.sort();
+    Ok(paths
+        .into_iter()
+        .map(|p| {
+            let file = p
+                .file_name()
+                .expect("a file")
+                .to_string_lossy()
+                .into_owned();
+            (p, file)
+        })
+        .collect())
 }
 
 /// Write `entries` as `target/fmu/<model_identifier>.fmu`; the archive's path.

@@ -73,17 +73,25 @@ impl Axis {
         let n = nodes.len();
         let inv_width = nodes.windows(2).map(|w| 1.0 / (w[1] - w[0])).collect();
         let (lo, hi, last) = (nodes[0], nodes[n - 1], n.saturating_sub(2));
+        let (inv_bin, map, uniform) = Self::index_map(&nodes);
+        Axis {
+            lo,
+            hi,
+            last,
+            nodes,
+            inv_width,
+            inv_bin,
+            map,
+            uniform,
+        }
+    }
+
+    /// (1 / bin width, the index map, uniform) of `nodes`: a uniform axis needs no map (its bin
+    /// is its spacing); a single node has the one-bin map [0].
+    fn index_map(nodes: &[f64]) -> (f64, Vec<u32>, bool) {
+        let n = nodes.len();
         if n == 1 {
-            return Axis {
-                lo,
-                hi,
-                last,
-                nodes,
-                inv_width,
-                inv_bin: 0.0,
-                map: vec![0],
-                uniform: false,
-            };
+            return (0.0, vec![0], false);
         }
         let span = nodes[n - 1] - nodes[0];
         let h = span / (n - 1) as f64;
@@ -92,16 +100,7 @@ impl Axis {
             .enumerate()
             .all(|(i, &x)| (x - (nodes[0] + i as f64 * h)).abs() < 1e-9 * h);
         if uniform {
-            return Axis {
-                lo,
-                hi,
-                last,
-                nodes,
-                inv_width,
-                inv_bin: 1.0 / h,
-                map: Vec::new(),
-                uniform,
-            };
+            return (1.0 / h, Vec::new(), true);
         }
         let min_step = nodes
             .windows(2)
@@ -118,16 +117,7 @@ impl Axis {
             }
             map.push(i as u32);
         }
-        Axis {
-            lo,
-            hi,
-            last,
-            nodes,
-            inv_width,
-            inv_bin,
-            map,
-            uniform,
-        }
+        (inv_bin, map, false)
     }
 
     pub fn nodes(&self) -> &[f64] {
