@@ -26,6 +26,10 @@ use std::fmt;
 /// or a unit slip; measured sections stay below 3).
 pub const MAX_COEFFICIENT: f64 = 10.0;
 
+/// The most Mach numbers or angles a table may have (the header's I2 fields hold 99; the
+/// blank-separated variant could claim any size, and the reader reserves memory by it).
+pub const MAX_TABLE_SIZE: usize = 10_000;
+
 /// One coefficient table: `values[i * mach.len() + j]` at `alpha[i]` (deg) and `mach[j]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoefficientTable {
@@ -124,6 +128,12 @@ pub fn parse(text: &str, file: &str) -> Result<C81, C81Error> {
                     .into(),
             )
         })?;
+    if let Some(&big) = counts.iter().find(|&&c| c > MAX_TABLE_SIZE) {
+        return Err(err(
+            head + 1,
+            format!("header table size {big} exceeds {MAX_TABLE_SIZE}"),
+        ));
+    }
     let mut reader = Reader {
         lines: &lines,
         next: head + 1,
@@ -572,6 +582,12 @@ mod tests {
             msg.contains("line 7:") && msg.contains("reverse-flow wrap"),
             "{msg}"
         );
+        // An absurd size in the blank-separated header: refused before any allocation.
+        let msg = e(with(
+            0,
+            &format!("{:30}{}", "TEST", " 2 5 2 5 2 99999999999"),
+        ));
+        assert!(msg.contains("line 1:") && msg.contains("exceeds"), "{msg}");
         // No header at all.
         assert!(e("nothing here\n".into()).contains("no C81 header"));
         // One line each.
