@@ -229,6 +229,59 @@ fn aircraft_from_the_resources_directory_and_broken_files() {
 }
 
 #[test]
+fn an_aircraft_in_the_resources_finds_its_airfoil_table_or_names_the_broken_one() {
+    // resources/aircraft/tabled.toml names the HART II table, which the resources do not hold:
+    // the built-in copy serves. broken_table.toml names resources/aircraft/tables/broken.c81.
+    let dir = std::env::temp_dir().join(format!("rotorcraft-fmi2-tables-{}", std::process::id()));
+    let aircraft = dir.join("aircraft");
+    std::fs::create_dir_all(aircraft.join("tables")).unwrap();
+    let text = crate::physics::config::builtin("bo105").unwrap().replacen(
+        "radial_stations = 10\n",
+        "radial_stations = 10\nairfoil_table = \"tables/naca23012_hart2.c81\"\n",
+        1,
+    );
+    std::fs::write(aircraft.join("tabled.toml"), &text).unwrap();
+    std::fs::write(
+        aircraft.join("broken_table.toml"),
+        text.replace("naca23012_hart2.c81", "broken.c81"),
+    )
+    .unwrap();
+    std::fs::write(aircraft.join("tables/broken.c81"), "not a table\n").unwrap();
+    let trim_power = |name: &str| {
+        let (logger, log) = recording(false);
+        let mut i = Instance::new("res", Some(dir.clone()), logger);
+        i.set_string(&[VR_AIRCRAFT], &[name.into()]);
+        assert_eq!(
+            i.enter_initialization_mode(),
+            Status::Ok,
+            "{:?}",
+            log.borrow()
+        );
+        assert!(
+            i.exit_initialization_mode() <= Status::Warning,
+            "{:?}",
+            log.borrow()
+        );
+        real(&mut i, VR_POWER)
+    };
+    // At the default 60 kt trim the table's section has more drag than the polar (its low-Mach
+    // C_d is higher; tests/airfoil_tables.rs).
+    assert!(trim_power("tabled") > trim_power("bo105"));
+    let (logger, log) = recording(false);
+    let mut i = Instance::new("res", Some(dir.clone()), logger);
+    i.set_string(&[VR_AIRCRAFT], &["broken_table".into()]);
+    assert_eq!(i.enter_initialization_mode(), Status::Error);
+    let e = last_error(&log);
+    assert!(
+        e.contains("main_rotor[0].airfoil_table")
+            && e.contains("broken.c81")
+            && e.contains("no C81 header"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn communication_point_must_match_the_fmu_time() {
     let (mut i, log) = running(|i| {
         i.setup_experiment(2.0, Some(2.05));
