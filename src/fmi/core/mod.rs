@@ -9,11 +9,12 @@
 //!   framing, Model Exchange modes, status functions;
 //! - [`state_machine`]: the calling sequence of each version (states, allowed functions);
 //! - [`logger`]: statuses, log categories, the message format;
-//! - [`serialize`]: FMU states and their byte format;
+//! - [`serialize`]: FMU states and their byte format, over the [`bytes`] writer and reader;
 //! - [`simple`]: the variable store and checks of models with a plain variable table;
 //! - [`table`], [`value`]: the types of a generated variable table and of a value;
 //! - [`uri`]: `fmuResourceLocation` to a path.
 
+pub mod bytes;
 pub mod instance;
 pub mod logger;
 pub mod model;

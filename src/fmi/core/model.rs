@@ -15,7 +15,7 @@ use std::fmt::Debug;
 use std::path::PathBuf;
 
 use super::logger::{Logger, Status};
-use super::serialize::{Reader, Writer};
+use super::bytes::{Reader, Writer};
 use super::state_machine::{Function, State, Version};
 use super::table::VariableType;
 use super::value::Value;

@@ -11,6 +11,7 @@
 //! to 32 consecutive bits (any single-bit flip among them); the field checks behind it catch
 //! what a forged checksum would let through.
 
+pub use super::bytes::{Reader, Writer};
 use super::model::FmuModel;
 use super::state_machine::State;
 
@@ -32,45 +33,6 @@ pub struct Snapshot<S> {
     pub model: S,
 }
 
-/// Little-endian bytes of an FMU state; strings and vectors length-prefixed (u32).
-pub struct Writer(Vec<u8>);
-
-impl Writer {
-    pub fn bytes(&mut self, b: &[u8]) {
-        self.u32(u32::try_from(b.len()).expect("length fits u32"));
-        self.0.extend_from_slice(b);
-    }
-    pub fn u8(&mut self, v: u8) {
-        self.0.push(v);
-    }
-    pub fn u32(&mut self, v: u32) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    pub fn u64(&mut self, v: u64) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    pub fn i32(&mut self, v: i32) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    pub fn f64(&mut self, v: f64) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    pub fn f64s(&mut self, v: &[f64]) {
-        self.u32(u32::try_from(v.len()).expect("length fits u32"));
-        v.iter().for_each(|x| self.f64(*x));
-    }
-
-    /// The bytes written so far.
-    pub fn len(&self) -> usize {
-        self.0.len()
-    }
-
-    /// True before anything is written.
-    pub fn is_empty(&self) -> bool {
-        self.0.is_empty()
-    }
-}
-
 /// The bytes of a snapshot of model `M`.
 pub fn to_bytes<M: FmuModel>(s: &Snapshot<M::Snapshot>) -> Vec<u8> {
     let mut w = Writer(Vec::with_capacity(512));
@@ -88,63 +50,6 @@ pub fn to_bytes<M: FmuModel>(s: &Snapshot<M::Snapshot>) -> Vec<u8> {
     let crc = crc32fast::hash(&w.0);
     w.u32(crc);
     w.0
-}
-
-/// Reads what [`Writer`] wrote; every error names what it was reading.
-pub struct Reader<'a> {
-    b: &'a [u8],
-    at: usize,
-}
-
-impl<'a> Reader<'a> {
-    pub fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
-        let end = self.at.checked_add(n).filter(|&e| e <= self.b.len());
-        let end = end.ok_or_else(|| format!("truncated while reading {what}"))?;
-        let s = &self.b[self.at..end];
-        self.at = end;
-        Ok(s)
-    }
-    pub fn array<const N: usize>(&mut self, what: &str) -> Result<[u8; N], String> {
-        Ok(self.take(N, what)?.try_into().expect("N bytes"))
-    }
-    pub fn u8(&mut self, what: &str) -> Result<u8, String> {
-        Ok(self.array::<1>(what)?[0])
-    }
-    pub fn bool(&mut self, what: &str) -> Result<bool, String> {
-        match self.u8(what)? {
-            0 => Ok(false),
-            1 => Ok(true),
-            b => Err(format!("{what}: {b} is not a boolean")),
-        }
-    }
-    pub fn u32(&mut self, what: &str) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.array(what)?))
-    }
-    pub fn u64(&mut self, what: &str) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.array(what)?))
-    }
-    pub fn i32(&mut self, what: &str) -> Result<i32, String> {
-        Ok(i32::from_le_bytes(self.array(what)?))
-    }
-    pub fn f64(&mut self, what: &str) -> Result<f64, String> {
-        let v = f64::from_le_bytes(self.array(what)?);
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(format!("{what} is not finite ({v})"))
-        }
-    }
-    /// The bytes not read yet.
-    pub fn remaining(&self) -> usize {
-        self.b.len() - self.at
-    }
-    pub fn bytes(&mut self, what: &str) -> Result<&'a [u8], String> {
-        let n = self.u32(what)? as usize;
-        self.take(n, what)
-    }
-    pub fn string(&mut self, what: &str) -> Result<String, String> {
-        String::from_utf8(self.bytes(what)?.to_vec()).map_err(|_| format!("{what} is not UTF-8"))
-    }
 }
 
 /// The snapshot of model `M` in `bytes`; errors say what is wrong ("not an FMU state of this

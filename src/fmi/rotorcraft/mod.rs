@@ -9,7 +9,7 @@
 //! enums of [`names`] and [`crate::physics::output_names::Output`].
 //!
 //! - [`model`]: the model as an FMU model: variables, initialization, a communication step;
-//! - [`snapshot`]: its part of an FMU state and its bytes;
+//! - [`snapshot`]: its part of an FMU state and its bytes; [`restore`]: taking and restoring it;
 //! - [`model_exchange`]: the continuous states, their derivatives and nominals, the state list;
 //! - [`parameters`]: parameter values and their checks;
 //! - [`start`]: the start point: the initialization trim or the untrimmed start;
@@ -26,6 +26,7 @@ pub mod model;
 pub mod model_exchange;
 pub mod names;
 pub mod parameters;
+pub mod restore;
 pub mod snapshot;
 pub mod start;
 pub mod variables;
