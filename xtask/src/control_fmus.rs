@@ -8,8 +8,10 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::fmu::{check_exports, documentation_page, html_escape, read_description, target_dir};
-use crate::fmu::{write_fmu, Description, Entry};
+use crate::packaging::{
+    check_exports, documentation_page, html_escape, read_description, target_dir, write_fmu,
+    Description, Entry,
+};
 use crate::{run, Ctx};
 
 /// One FMU of the closed loop: its crate, library, description and what its documentation
@@ -120,7 +122,11 @@ fn package_one(ctx: &Ctx, f: &ControlFmu, version: Fmi) -> Result<PathBuf, Strin
             0o644,
         ),
     ];
-    write_fmu(&crate::fmu::fmu_dir(ctx), &d.model_identifier, &entries)
+    write_fmu(
+        &crate::packaging::fmu_dir(ctx),
+        &d.model_identifier,
+        &entries,
+    )
 }
 
 /// `documentation/index.html`: what the FMU is, `about`, the variables.

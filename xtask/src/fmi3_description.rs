@@ -179,7 +179,7 @@ const CS_FLAGS: &[(&str, &str)] = &[
 
 /// The FMI 3.0 model description of the rotorcraft's FMI 2.0 one `xml2`.
 pub fn to_fmi3(xml2: &str) -> Result<String, String> {
-    to_fmi3_of(xml2, crate::fmu::MODEL_DESCRIPTION)
+    to_fmi3_of(xml2, crate::packaging::MODEL_DESCRIPTION)
 }
 
 /// The FMI 3.0 model description of the FMI 2.0 one `xml2`, read from `source` (a path in the
@@ -379,7 +379,7 @@ mod tests {
     use super::*;
 
     fn fmi2() -> String {
-        std::fs::read_to_string(crate::workspace_root().join(crate::fmu::MODEL_DESCRIPTION))
+        std::fs::read_to_string(crate::workspace_root().join(crate::packaging::MODEL_DESCRIPTION))
             .unwrap()
     }
 

@@ -28,7 +28,7 @@ const CLANG_PACKAGES: &[&str] = &["libclang1-14", "libclang-common-14-dev"];
 
 /// Where `cargo install` puts the tools: `target/tools`.
 fn tools_root(ctx: &Ctx) -> PathBuf {
-    crate::fmu::target_dir(ctx).join("tools")
+    crate::packaging::target_dir(ctx).join("tools")
 }
 
 /// `target/tools/bin/fmi-sim`.

@@ -40,6 +40,7 @@ mod fmi3_description;
 mod fmu;
 mod importers;
 mod model_exchange;
+mod packaging;
 mod paper;
 mod python;
 mod robust;

@@ -193,9 +193,10 @@ mod tests {
 
     #[test]
     fn states_and_derivatives_are_declared_and_linked() {
-        let xml =
-            std::fs::read_to_string(crate::workspace_root().join(crate::fmu::MODEL_DESCRIPTION))
-                .unwrap();
+        let xml = std::fs::read_to_string(
+            crate::workspace_root().join(crate::packaging::MODEL_DESCRIPTION),
+        )
+        .unwrap();
         let out = with_model_exchange(&xml, &states(), "bo105, N_V = 10").unwrap();
         let root = parse(&out).unwrap();
         assert!(root.child("ModelExchange").is_some());

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use crate::{fmu, run, Ctx};
+use crate::{packaging, run, Ctx};
 
 /// The unpacked FMU.
 pub fn unpacked_dir(ctx: &Ctx) -> PathBuf {
@@ -124,7 +124,7 @@ fn summary(log: &str) -> Result<Summary, String> {
 }
 
 /// The value reference of `name` in the model description.
-fn vr(d: &fmu::Description, name: &str) -> Result<String, String> {
+fn vr(d: &packaging::Description, name: &str) -> Result<String, String> {
     d.variables
         .iter()
         .find(|v| v.name == name)
@@ -141,7 +141,7 @@ pub fn valgrind(ctx: &Ctx) -> Result<(), String> {
     let so = dir.join("binaries").join("linux64").join("Rotorcraft.so");
     let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
         .map_err(|e| format!("{}: {e} (the FMU unpack step makes it)", dir.display()))?;
-    let d = fmu::read_description(&xml)?;
+    let d = packaging::read_description(&xml)?;
     let out = ctx.root.join("target").join("valgrind");
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let driver = out.join("driver");

@@ -96,4 +96,3 @@ impl<'a> Reader<'a> {
         String::from_utf8(self.bytes(what)?.to_vec()).map_err(|_| format!("{what} is not UTF-8"))
     }
 }
-

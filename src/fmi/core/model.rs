@@ -14,8 +14,8 @@
 use std::fmt::Debug;
 use std::path::PathBuf;
 
-use super::logger::{Logger, Status};
 use super::bytes::{Reader, Writer};
+use super::logger::{Logger, Status};
 use super::state_machine::{Function, State, Version};
 use super::table::VariableType;
 use super::value::Value;

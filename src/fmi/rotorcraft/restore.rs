@@ -97,9 +97,9 @@ impl RotorcraftModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::core::serialize::{self, Snapshot, CHECKSUM_BYTES as CHECKSUM};
     use crate::fmi::rotorcraft::parameters::Parameters;
     use crate::fmi::rotorcraft::snapshot::FORMAT_VERSION;
-    use crate::fmi::core::serialize::{self, Snapshot, CHECKSUM_BYTES as CHECKSUM};
 
     fn sample() -> Snapshot<RotorcraftSnapshot> {
         Snapshot {
