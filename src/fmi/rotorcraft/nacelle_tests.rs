@@ -3,7 +3,7 @@
 //! `nacelle`) at its rate limit; bad angles and helicopters are refused with the value named;
 //! an FMU state holds the actuator's position.
 
-use super::tests::{last_error, real};
+use super::tests::{initialize, last_error, real};
 use super::Instance;
 use crate::fmi::core::logger::tests::{recording, Recorded};
 use crate::fmi::core::logger::Status;
@@ -34,17 +34,7 @@ fn xv15(kt: f64, nacelle_deg: f64) -> (Instance, Recorded) {
         ),
         Status::Ok
     );
-    assert_eq!(
-        i.enter_initialization_mode(),
-        Status::Ok,
-        "{:?}",
-        log.borrow()
-    );
-    assert!(
-        i.exit_initialization_mode() <= Status::Warning,
-        "{:?}",
-        log.borrow()
-    );
+    initialize(&mut i, &log);
     (i, log)
 }
 

@@ -32,11 +32,8 @@ fn instance() -> (Instance, Log) {
     (Instance::new("test", None, logger), log)
 }
 
-/// An instance in StepComplete at t = 0 with `set` applied before initialization.
-fn running(set: impl FnOnce(&mut Instance)) -> (Instance, Log) {
-    let (mut i, log) = instance();
-    assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
-    set(&mut i);
+/// Initialization (enter and exit) of `i`, which must succeed with at most warnings.
+pub(super) fn initialize(i: &mut Instance, log: &Log) {
     assert_eq!(
         i.enter_initialization_mode(),
         Status::Ok,
@@ -48,6 +45,14 @@ fn running(set: impl FnOnce(&mut Instance)) -> (Instance, Log) {
         "{:?}",
         log.borrow()
     );
+}
+
+/// An instance in StepComplete at t = 0 with `set` applied before initialization.
+fn running(set: impl FnOnce(&mut Instance)) -> (Instance, Log) {
+    let (mut i, log) = instance();
+    assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
+    set(&mut i);
+    initialize(&mut i, &log);
     assert_eq!(i.state(), State::StepComplete);
     (i, log)
 }
@@ -251,17 +256,7 @@ fn an_aircraft_in_the_resources_finds_its_airfoil_table_or_names_the_broken_one(
         let (logger, log) = recording(false);
         let mut i = Instance::new("res", Some(dir.clone()), logger);
         i.set_string(&[VR_AIRCRAFT], &[name.into()]);
-        assert_eq!(
-            i.enter_initialization_mode(),
-            Status::Ok,
-            "{:?}",
-            log.borrow()
-        );
-        assert!(
-            i.exit_initialization_mode() <= Status::Warning,
-            "{:?}",
-            log.borrow()
-        );
+        initialize(&mut i, &log);
         real(&mut i, VR_POWER)
     };
     // At the default 60 kt trim the table's section has more drag than the polar (its low-Mach
