@@ -231,14 +231,12 @@ pub fn blade_loads_at(
             cl_max: p.cl_max,
             drag: p.drag,
         };
-        match &p.sections {
-            None => {
-                let [f_n, f_t, m_n, m_t] =
-                    element_sums(&p.stations, &c).map(|v| 0.5 * hub.density * v);
-                aero_force = n_hat * f_n + t_hat * f_t;
-                aero_moment = h.cross(&aero_force) + e_r.cross(&(n_hat * m_n + t_hat * m_t));
-                flap_moment_aero = m_n;
-            }
+        // [F_n, F_t, sum s dF_n, sum s dF_t], and the pitching moment M_p of a section model.
+        let ([f_n, f_t, m_n, m_t], m_p) = match &p.sections {
+            None => (
+                element_sums(&p.stations, &c).map(|v| 0.5 * hub.density * v),
+                None,
+            ),
             Some(sections) => {
                 let env = SectionInputs {
                     aero: sections,
@@ -247,13 +245,16 @@ pub fn blade_loads_at(
                 };
                 let [f_n, f_t, m_n, m_t, m_p] =
                     element_sums_sections(&p.stations, &c, &env).map(|v| 0.5 * hub.density * v);
-                aero_force = n_hat * f_n + t_hat * f_t;
-                // The pitching moment, nose up, is a moment along e_r (t x n = e_r).
-                aero_moment =
-                    h.cross(&aero_force) + e_r.cross(&(n_hat * m_n + t_hat * m_t)) + e_r * m_p;
-                flap_moment_aero = m_n;
-                pitch_moment = m_p;
+                ([f_n, f_t, m_n, m_t], Some(m_p))
             }
+        };
+        aero_force = n_hat * f_n + t_hat * f_t;
+        aero_moment = h.cross(&aero_force) + e_r.cross(&(n_hat * m_n + t_hat * m_t));
+        flap_moment_aero = m_n;
+        if let Some(m_p) = m_p {
+            // The pitching moment, nose up, is a moment along e_r (t x n = e_r).
+            aero_moment += e_r * m_p;
+            pitch_moment = m_p;
         }
     }
 
