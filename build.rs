@@ -1,19 +1,24 @@
 //! Build script: turns `modelDescription/modelDescription.xml`, the one source of truth for the
 //! FMU interface, into `$OUT_DIR/model_variables.rs` (GUID, model identifier, log categories, one
 //! `VR_<NAME>` constant per variable, the `VARIABLES` table, and the map between value references
-//! and the Rust enums that serve them), included by `src/fmi/core/variables.rs`.
+//! and the Rust enums that serve them), included by `src/fmi/rotorcraft/variables.rs`.
 //!
-//! The build fails with a message naming the problem if the file is not well formed, if a
-//! variable name, value reference or generated constant name is duplicated, if a
-//! causality/variability/initial combination or a start value is not legal FMI 2.0, if a unit or
-//! display unit is not defined, if an angle, rate, speed or length has no display unit, if
-//! `<ModelStructure>` does not list every output (InitialUnknowns: exactly the outputs, ordered by
-//! index), or if a variable has no Rust variant of the right type to serve it: parameters, inputs
-//! and trim and kinematic outputs in `src/fmi/rotorcraft/names.rs`, continuous outputs in
+//! The build fails with a message naming the problem if the file breaks one of the exporter's
+//! checks (`fmi_export_build::model_description::check`: well-formedness, unique names, value
+//! references and constant names, legal causality/variability/initial/start combinations,
+//! defined units and display units, a complete `<ModelStructure>`), if an angle, rate, speed or
+//! length is not displayed in deg, deg/s, kt or ft (`DEG_KT_FT`), or if a variable has no Rust
+//! variant of the right type to serve it: parameters, inputs and trim and kinematic outputs in
+//! `src/fmi/rotorcraft/names.rs`, continuous outputs in
 //! `src/physics/output_names.rs` (both read as text). The reverse, a Rust variant with no
 //! variable, fails to compile: the generated `Variable::value_reference` is one exhaustive `match`.
 
-include!("build_support/model_description.rs");
+use std::fmt::Write as _;
+use std::path::Path;
+
+use fmi_export_build::model_description::{
+    check, generate_table, parse, require_display_units, ModelDescription, DEG_KT_FT,
+};
 
 const MODEL_DESCRIPTION: &str = "modelDescription/modelDescription.xml";
 /// The Rust enums that serve the variables, read as text (see [`rust_variants`]).
@@ -30,19 +35,9 @@ struct RustVariant {
 }
 
 fn main() {
-    for f in [
-        MODEL_DESCRIPTION,
-        NAMES_RS,
-        OUTPUT_NAMES_RS,
-        "build.rs",
-        "build_support/model_description.rs",
-    ] {
+    for f in [MODEL_DESCRIPTION, NAMES_RS, OUTPUT_NAMES_RS, "build.rs"] {
         println!("cargo:rerun-if-changed={f}");
     }
-
-    // Read by the FMU crates' build scripts as DEP_ROTORCRAFT_FMI2_ABI (see Cargo.toml `links`).
-    let abi = std::env::var_os("CARGO_FEATURE_FMI2_ABI").is_some();
-    println!("cargo:fmi2_abi={}", u8::from(abi));
 
     let manifest_dir = std::env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR not set");
     let read = |file: &str| {
@@ -52,6 +47,7 @@ fn main() {
     let result = read(MODEL_DESCRIPTION)
         .and_then(|text| parse(&text))
         .and_then(|md| check(&md).map(|()| md))
+        .and_then(|md| require_display_units(&md, DEG_KT_FT).map(|()| md))
         .map_err(|msg| format!("{MODEL_DESCRIPTION}: {msg}"))
         .and_then(|md| {
             let mut variants = rust_variants(&read(NAMES_RS)?, "fmu_names!", None)

@@ -1,4 +1,6 @@
-//! No import circles between the files of `src/` and of `xtask/src/`: the module graph, where
+//! No import circles between the files of `src/`, of `xtask/src/`, of the exporter's crates
+//! (`fmi-export/src/`, `fmi-export/build/src/`) and of the FMU crates (`fmus/*/src/`): the
+//! module graph of each crate, where
 //! file A depends on file B when A's code (outside its `#[cfg(test)] mod tests`, comments
 //! removed) names B by a `crate::` or `super::` path, has no cycle. The crate roots (`lib.rs`,
 //! `main.rs`) and a directory's `mod.rs` declare their children, so edges into a root are not
@@ -144,7 +146,14 @@ fn repository() -> PathBuf {
 
 #[test]
 fn no_import_circle_in_src_or_xtask() {
-    for root in ["src", "xtask/src"] {
+    for root in [
+        "src",
+        "xtask/src",
+        "fmi-export/src",
+        "fmi-export/build/src",
+        "fmus/autopilot/src",
+        "fmus/turbulence/src",
+    ] {
         let found = cycles(&repository().join(root));
         assert!(found.is_empty(), "import circles in {root}/: {found:?}");
     }

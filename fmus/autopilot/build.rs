@@ -1,14 +1,15 @@
 //! Build script: turns `modelDescription/Autopilot.xml`, the one source of truth for the Autopilot FMU's
 //! interface, into `$OUT_DIR/variables.rs` (GUID, model identifier, log categories, one
 //! `VR_<NAME>` constant per variable, the `VARIABLES` table and the enum `Var` of its
-//! variables), after the same checks as the rotorcraft's description (see
-//! `build_support/model_description.rs`). The model matches on `Var` without a wildcard arm,
+//! variables), after the exporter's checks (`fmi_export_build::model_description`) and the
+//! workspace's display units (deg, kt, ft). The model matches on `Var` without a wildcard arm,
 //! so a variable added to the XML does not compile until the model serves it.
-
-include!("../../build_support/model_description.rs");
 
 const MODEL_DESCRIPTION: &str = "../../modelDescription/Autopilot.xml";
 
 fn main() {
-    generate_for_fmu(MODEL_DESCRIPTION);
+    fmi_export_build::model_description::generate_for_fmu(
+        MODEL_DESCRIPTION,
+        fmi_export_build::model_description::DEG_KT_FT,
+    );
 }

@@ -1,18 +1,14 @@
-//! The FMI layer: one version-neutral [`core`] (calling sequence, parameters, logging, FMU
-//! states, the initialization trim, envelope and discard, directional derivatives) and the thin
-//! C ABI of each FMI version, which only translates C calls to the core's methods.
+//! The FMI layer: the rotorcraft model as an FMU model ([`rotorcraft`]) over the exporter crate
+//! `fmi-export`, whose modules are re-exported here under their former paths:
 //!
-//! - [`core`]: the co-simulation slave in plain Rust, generic over the model it serves,
-//!   testable without FFI;
-//! - [`rotorcraft`]: the rotorcraft model as one such model;
-//! - [`fmi2`]: the FMI 2.0 C entry points (`fmi2*`, `export_fmi2!`), exported by this crate's
-//!   cdylib when the default feature `fmi2-abi` is on;
-//! - [`fmi3`]: the FMI 3.0 C entry points (`fmi3*`, `export_fmi3!`), invoked by the workspace
-//!   crate `fmi3/` (the rotorcraft's own cdylib, so that each binary exports exactly the
-//!   functions of its standard) and by the closed-loop FMU crates' FMI 3.0 builds.
+//! - [`core`]: the version-neutral co-simulation slave in plain Rust, generic over the model
+//!   it serves, testable without FFI (calling sequence, parameters, logging, FMU states, Model
+//!   Exchange modes);
+//! - [`rotorcraft`]: the rotorcraft model as one such model (`FmuModel`);
+//! - [`fmi2`], [`fmi3`], [`cabi`]: the C ABI macros (`export_fmi2!`, `export_fmi3!`) and what they
+//!   share. This library invokes neither: the rotorcraft FMU's binaries are the thin cdylib
+//!   crates `fmus/rotorcraft-fmi2` (FMI 2.0) and `fmi3/` (FMI 3.0), one macro call each, so that
+//!   each exports exactly the functions of its standard.
 
-pub mod cabi;
-pub mod core;
-pub mod fmi2;
-pub mod fmi3;
+pub use fmi_export::{cabi, core, fmi2, fmi3};
 pub mod rotorcraft;

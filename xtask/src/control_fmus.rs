@@ -1,23 +1,22 @@
 //! `cargo xtask fmu` also packs the FMUs of the closed loop: `target/fmu/Turbulence.fmu` and
 //! `target/fmu/Autopilot.fmu` (FMI 2.0 Co-Simulation) and their FMI 3.0 builds
-//! `Turbulence3.fmu` and `Autopilot3.fmu` (the naming of `Rotorcraft3.fmu`), each built from
-//! its own crate (`fmus/turbulence`, `fmus/autopilot`, alone, so that each library exports
-//! only its own functions: without features the fmi2 ones, with the feature `fmi3` the fmi3
-//! ones) with its own description (`modelDescription/<Id>.xml`; the FMI 3.0 one generated
+//! `Turbulence3.fmu` and `Autopilot3.fmu` (the naming of `Rotorcraft3.fmu`), each binary a thin
+//! cdylib crate over its model's crate (`fmus/turbulence-fmi2` and `-fmi3` over
+//! `fmus/turbulence`, the same for the autopilot), built by the plain workspace build
+//! ([`crate::fmu::build_binaries`]), with its own description (`modelDescription/<Id>.xml`; the FMI 3.0 one generated
 //! from it by [`crate::fmi3_description`]) and its documentation.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use crate::packaging::{
-    check_exports, documentation_page, html_escape, read_description, target_dir, write_fmu,
-    Description, Entry,
+    documentation_page, html_escape, read_description, target_dir, Archive, Description, FmiVersion,
 };
-use crate::{run, Ctx};
+use crate::Ctx;
 
-/// One FMU of the closed loop: its crate, library, description and what its documentation
-/// says beyond the variable table (HTML).
+/// One FMU of the closed loop: the library file stem of its binaries (its binary crates
+/// `fmus/<stem>-fmi2` and `fmus/<stem>-fmi3` build `lib<stem>_fmi2.so` and `lib<stem>_fmi3.so`),
+/// its description and what its documentation says beyond the variable table (HTML).
 struct ControlFmu {
-    package: &'static str,
     library: &'static str,
     description: &'static str,
     about: &'static str,
@@ -25,8 +24,7 @@ struct ControlFmu {
 
 const FMUS: &[ControlFmu] = &[
     ControlFmu {
-        package: "turbulence-fmu",
-        library: "libturbulence_fmu.so",
+        library: "turbulence",
         description: "modelDescription/Turbulence.xml",
         about: r#"<p>Dryden turbulence of MIL-F-8785C / MIL-HDBK-1797, low-altitude forms: sigma_w =
 0.1 <code>W20</code>, sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4, L_w = h,
@@ -47,8 +45,7 @@ r = simulate_fmu("Turbulence.fmu", stop_time=60.0, output_interval=0.01,
 "#,
     },
     ControlFmu {
-        package: "autopilot-fmu",
-        library: "libautopilot_fmu.so",
+        library: "autopilot",
         description: "modelDescription/Autopilot.xml",
         about: r#"<p>Stability and control augmentation with attitude, heading and altitude hold:
 d_theta1s = -(K_theta e_theta + Ki_theta int e_theta + K_q q), d_theta1c = K_phi e_phi +
@@ -66,74 +63,40 @@ same names and the outputs to the rotorcraft inputs of the same names.</p>
     },
 ];
 
-/// The FMI version of a build.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Fmi {
-    V2,
-    V3,
-}
-
-/// Build and pack each in FMI 2.0 and FMI 3.0; returns their paths.
+/// Pack each in FMI 2.0 and FMI 3.0 (the binaries built); returns their paths.
 pub fn package(ctx: &Ctx) -> Result<Vec<PathBuf>, String> {
     let mut out = Vec::new();
     for f in FMUS {
-        out.push(package_one(ctx, f, Fmi::V2)?);
-        out.push(package_one(ctx, f, Fmi::V3)?);
+        out.push(package_one(ctx, f, FmiVersion::V2)?);
+        out.push(package_one(ctx, f, FmiVersion::V3)?);
     }
     Ok(out)
 }
 
-fn package_one(ctx: &Ctx, f: &ControlFmu, version: Fmi) -> Result<PathBuf, String> {
-    let mut args = vec!["build", "--release", "--package", f.package, "--lib"];
-    if version == Fmi::V3 {
-        args.extend(["--features", "fmi3"]);
-    }
-    run(ctx, &ctx.cargo, &args)?;
-    let library = target_dir(ctx).join("release").join(f.library);
-    let (prefix, platform) = match version {
-        Fmi::V2 => ("fmi2", "linux64"),
-        Fmi::V3 => ("fmi3", "x86_64-linux"),
-    };
-    check_exports(&library, prefix)?;
+fn package_one(ctx: &Ctx, f: &ControlFmu, version: FmiVersion) -> Result<PathBuf, String> {
+    let library =
+        target_dir(ctx)
+            .join("release")
+            .join(format!("lib{}_{}.so", f.library, version.prefix()));
     let xml_path = ctx.root.join(f.description);
     let xml2 = std::fs::read_to_string(&xml_path)
         .map_err(|e| format!("cannot read {}: {e}", xml_path.display()))?;
     let xml = match version {
-        Fmi::V2 => xml2,
-        Fmi::V3 => crate::fmi3_description::to_fmi3_of(&xml2, f.description)
+        FmiVersion::V2 => xml2,
+        FmiVersion::V3 => crate::fmi3_description::to_fmi3_of(&xml2, f.description)
             .map_err(|e| format!("{} to FMI 3.0: {e}", f.description))?,
     };
     let d = read_description(&xml).map_err(|e| format!("{}: {e}", f.description))?;
-    let read = |p: &Path| std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()));
-    let entries: Vec<Entry> = vec![
-        (
-            "modelDescription.xml".into(),
-            xml.clone().into_bytes(),
-            0o644,
-        ),
-        (
-            format!("binaries/{platform}/{}.so", d.model_identifier),
-            read(&library)?,
-            0o755,
-        ),
-        (
-            "documentation/index.html".into(),
-            documentation(&d, f.about, version).into_bytes(),
-            0o644,
-        ),
-    ];
-    write_fmu(
-        &crate::packaging::fmu_dir(ctx),
-        &d.model_identifier,
-        &entries,
-    )
+    Archive::new(&xml, f.description, &library, version)?
+        .documentation(documentation(&d, f.about, version))
+        .write(&crate::packaging::fmu_dir(ctx))
 }
 
 /// `documentation/index.html`: what the FMU is, `about`, the variables.
-fn documentation(d: &Description, about: &str, version: Fmi) -> String {
+fn documentation(d: &Description, about: &str, version: FmiVersion) -> String {
     let standard = match version {
-        Fmi::V2 => "FMI 2.0 Co-Simulation, GUID",
-        Fmi::V3 => "FMI 3.0 Co-Simulation, instantiation token",
+        FmiVersion::V2 => "FMI 2.0 Co-Simulation, GUID",
+        FmiVersion::V3 => "FMI 3.0 Co-Simulation, instantiation token",
     };
     let intro = format!(
         "<p>{description}. {standard} <code>{guid}</code>.</p>\n{about}\n",
@@ -152,7 +115,7 @@ mod tests {
         for f in FMUS {
             let xml = std::fs::read_to_string(crate::workspace_root().join(f.description)).unwrap();
             let d = read_description(&xml).unwrap();
-            let html = documentation(&d, f.about, Fmi::V2);
+            let html = documentation(&d, f.about, FmiVersion::V2);
             for v in &d.variables {
                 assert!(
                     html.contains(&format!("<code>{}</code>", v.name)),
@@ -160,7 +123,7 @@ mod tests {
                     v.name
                 );
             }
-            assert!(html.contains("m/s (display kt)"), "{}", f.package);
+            assert!(html.contains("m/s (display kt)"), "{}", f.description);
         }
     }
 }

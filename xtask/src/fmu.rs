@@ -1,4 +1,7 @@
-//! `cargo xtask fmu`: build the release cdylib and pack `target/fmu/Rotorcraft.fmu`.
+//! `cargo xtask fmu`: build every FMU binary (`cargo build --release --workspace`: the thin
+//! cdylib crates `fmus/rotorcraft-fmi2`, `fmi3/`, `fmus/{turbulence,autopilot}-fmi{2,3}`) and
+//! pack `target/fmu/Rotorcraft.fmu` and `Rotorcraft3.fmu` (the closed-loop FMUs: see
+//! [`crate::control_fmus`]).
 //!
 //! The archive (deflate, no zip64) holds `modelDescription.xml`, `binaries/linux64/<id>.so`,
 //! `resources/aircraft/*.toml`, `resources/aircraft/tables/` (airfoil tables) and
@@ -9,8 +12,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::packaging::{
-    check_exports, documentation_page, fmu_dir, html_escape, read_description, target_dir,
-    write_fmu, Description, Entry, MODEL_DESCRIPTION,
+    documentation_page, fmu_dir, html_escape, read_description, target_dir, Archive, Description,
+    FmiVersion, MODEL_DESCRIPTION,
 };
 use crate::{run, Ctx};
 
@@ -122,6 +125,7 @@ pub fn package(ctx: &Ctx) -> Result<PathBuf, String> {
 /// Build both FMUs with the Model Exchange states of `target`.
 /// With `target.out_dir` only the two rotorcraft FMUs, into that directory.
 pub fn package_for(ctx: &Ctx, target: &MeTarget) -> Result<PathBuf, String> {
+    build_binaries(ctx)?;
     let (xml, layout) = generated_description(ctx, target)?;
     let out_dir = match &target.out_dir {
         Some(dir) => ctx.root.join(dir),
@@ -135,22 +139,17 @@ pub fn package_for(ctx: &Ctx, target: &MeTarget) -> Result<PathBuf, String> {
     Ok(fmu2)
 }
 
+/// The plain release build of the workspace: every FMU binary (each a thin cdylib crate that
+/// exports exactly its version's functions, checked by [`Archive::new`] when it is packed) and
+/// the bins `rotorcraft` and `rotorcraft-fmu-states`.
+pub fn build_binaries(ctx: &Ctx) -> Result<(), String> {
+    run(ctx, &ctx.cargo, &["build", "--release", "--workspace"])
+}
+
 /// The packaged FMI 2.0 description (the source with the Model Exchange states of `target`
 /// and its starts) and the state list `resources/model_exchange.json`, from the model itself
-/// (the bin `rotorcraft-fmu-states`).
+/// (the bin `rotorcraft-fmu-states`, built by [`build_binaries`]).
 fn generated_description(ctx: &Ctx, target: &MeTarget) -> Result<(String, Vec<u8>), String> {
-    run(
-        ctx,
-        &ctx.cargo,
-        &[
-            "build",
-            "--release",
-            "--package",
-            "rotorcraft",
-            "--bin",
-            "rotorcraft-fmu-states",
-        ],
-    )?;
     let bin = target_dir(ctx)
         .join("release")
         .join("rotorcraft-fmu-states");
@@ -197,56 +196,39 @@ fn set_start(xml: &str, name: &str, value: &str) -> Result<String, String> {
     ))
 }
 
-/// Build the release library and pack `target/fmu/Rotorcraft.fmu` (FMI 2.0 Co-Simulation and
-/// Model Exchange) with the generated description `xml` and the state list `layout`.
+/// Pack `target/fmu/Rotorcraft.fmu` (FMI 2.0 Co-Simulation and Model Exchange) from the binary
+/// of `fmus/rotorcraft-fmi2` with the generated description `xml` and the state list `layout`.
 pub fn package_fmi2(
     ctx: &Ctx,
     xml: &str,
     layout: &[u8],
     out_dir: &Path,
 ) -> Result<PathBuf, String> {
-    run(
-        ctx,
-        &ctx.cargo,
-        &["build", "--release", "--package", "rotorcraft", "--lib"],
-    )?;
-    let library = target_dir(ctx).join("release").join("librotorcraft.so");
-    check_exports(&library, "fmi2")?;
+    let library = target_dir(ctx)
+        .join("release")
+        .join("librotorcraft_fmi2.so");
     pack(
         ctx,
         xml,
         layout,
         &library,
-        "linux64",
+        FmiVersion::V2,
         "FMI 2.0 Co-Simulation and Model Exchange",
         out_dir,
     )
 }
 
-/// Build the FMI 3.0 library (crate `fmi3/`, alone, so that the `rotorcraft` library in it is
-/// built without its fmi2 entry points) and pack `target/fmu/Rotorcraft3.fmu` with the FMI 3.0
-/// description generated from the FMI 2.0 one `xml2`.
+/// Pack `target/fmu/Rotorcraft3.fmu` from the binary of `fmi3/` with the FMI 3.0 description
+/// generated from the FMI 2.0 one `xml2`.
 pub fn package_fmi3(
     ctx: &Ctx,
     xml2: &str,
     layout: &[u8],
     out_dir: &Path,
 ) -> Result<PathBuf, String> {
-    run(
-        ctx,
-        &ctx.cargo,
-        &[
-            "build",
-            "--release",
-            "--package",
-            "rotorcraft-fmi3",
-            "--lib",
-        ],
-    )?;
     let library = target_dir(ctx)
         .join("release")
         .join("librotorcraft_fmi3.so");
-    check_exports(&library, "fmi3")?;
     let xml = crate::fmi3_description::to_fmi3(xml2)
         .map_err(|e| format!("{MODEL_DESCRIPTION} to FMI 3.0: {e}"))?;
     pack(
@@ -254,7 +236,7 @@ pub fn package_fmi3(
         &xml,
         layout,
         &library,
-        "x86_64-linux",
+        FmiVersion::V3,
         "FMI 3.0 Co-Simulation and Model Exchange",
         out_dir,
     )
@@ -273,7 +255,7 @@ fn pack(
     xml: &str,
     layout: &[u8],
     library: &Path,
-    platform: &str,
+    version: FmiVersion,
     interface: &str,
     out_dir: &Path,
 ) -> Result<PathBuf, String> {
@@ -281,23 +263,8 @@ fn pack(
     let d = read_description(xml).map_err(|e| format!("{MODEL_DESCRIPTION}: {e}"))?;
 
     let read = |p: &Path| std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()));
-    let mut entries: Vec<Entry> = vec![
-        (
-            "modelDescription.xml".into(),
-            xml.to_string().into_bytes(),
-            0o644,
-        ),
-        (
-            format!("binaries/{platform}/{}.so", d.model_identifier),
-            read(library)?,
-            0o755,
-        ),
-        (
-            "resources/model_exchange.json".into(),
-            layout.to_vec(),
-            0o644,
-        ),
-    ];
+    let mut archive = Archive::new(xml, MODEL_DESCRIPTION, library, version)?
+        .resource("model_exchange.json", layout.to_vec());
     let aircraft_dir = root.join("aircraft");
     let tomls = files_in(&aircraft_dir, |p| {
         p.extension().is_some_and(|x| x == "toml")
@@ -308,20 +275,16 @@ fn pack(
     let mut names = Vec::new();
     for (p, file) in &tomls {
         names.push(file.trim_end_matches(".toml").to_string());
-        entries.push((format!("resources/aircraft/{file}"), read(p)?, 0o644));
+        archive = archive.resource(&format!("aircraft/{file}"), read(p)?);
     }
     // The airfoil tables the aircraft name (`airfoil_table`), with their sources and licences;
     // the library embeds them too, so an aircraft finds them with or without these files.
     for (p, file) in &files_in(&aircraft_dir.join("tables"), |p| p.is_file())? {
-        entries.push((format!("resources/aircraft/tables/{file}"), read(p)?, 0o644));
+        archive = archive.resource(&format!("aircraft/tables/{file}"), read(p)?);
     }
-    entries.push((
-        "documentation/index.html".into(),
-        documentation(&d, &names, interface).into_bytes(),
-        0o644,
-    ));
-
-    write_fmu(out_dir, &d.model_identifier, &entries)
+    archive
+        .documentation(documentation(&d, &names, interface))
+        .write(out_dir)
 }
 
 /// The entries of `dir` that `keep` accepts, sorted: (path, file name).

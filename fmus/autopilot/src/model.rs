@@ -8,16 +8,16 @@
 //! `capture_references` the references are the inputs at the first fmi2DoStep; until then they
 //! follow the inputs (only the rate damping acts).
 
+use fmi_export::core::instance::check_interface_of;
+use fmi_export::core::model::{Context, Failure, FmuModel};
+use fmi_export::core::serialize::{Reader, Writer};
+use fmi_export::core::simple::{self, Store};
+use fmi_export::core::state_machine::State;
+use fmi_export::core::table::{VariableInfo, VariableType};
+use fmi_export::core::value::Value;
 use rotorcraft::control::autopilot::{
     Autopilot, Enables, Gains, Increments, Limits, Measurements, References,
 };
-use rotorcraft::fmi::core::instance::check_interface_of;
-use rotorcraft::fmi::core::model::{Context, Failure, FmuModel};
-use rotorcraft::fmi::core::serialize::{Reader, Writer};
-use rotorcraft::fmi::core::simple::{self, Store};
-use rotorcraft::fmi::core::state_machine::State;
-use rotorcraft::fmi::core::table::{VariableInfo, VariableType};
-use rotorcraft::fmi::core::value::Value;
 
 use crate::variables::{self, Var, VARIABLES};
 

@@ -7,13 +7,13 @@
 //! outputs at a communication point are the process there, scaled by the intensities at the
 //! current h and rotated by the current psi.
 
-use rotorcraft::fmi::core::instance::{check_interface_of, state_has_run};
-use rotorcraft::fmi::core::model::{Context, Failure, FmuModel};
-use rotorcraft::fmi::core::serialize::{Reader, Writer};
-use rotorcraft::fmi::core::simple::{self, Store};
-use rotorcraft::fmi::core::state_machine::State;
-use rotorcraft::fmi::core::table::{VariableInfo, VariableType};
-use rotorcraft::fmi::core::value::Value;
+use fmi_export::core::instance::{check_interface_of, state_has_run};
+use fmi_export::core::model::{Context, Failure, FmuModel};
+use fmi_export::core::serialize::{Reader, Writer};
+use fmi_export::core::simple::{self, Store};
+use fmi_export::core::state_machine::State;
+use fmi_export::core::table::{VariableInfo, VariableType};
+use fmi_export::core::value::Value;
 use rotorcraft::physics::turbulence::{Conditions, Dryden, Noise};
 
 use crate::variables::{self, Var, VARIABLES};

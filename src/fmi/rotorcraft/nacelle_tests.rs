@@ -5,8 +5,8 @@
 
 use super::tests::{initialize, last_error, real};
 use super::Instance;
-use crate::fmi::core::logger::tests::{recording, Recorded};
 use crate::fmi::core::logger::Status;
+use crate::fmi::core::logger::{recording, Recorded};
 use crate::fmi::core::state_machine::State;
 use crate::fmi::rotorcraft::variables::*;
 

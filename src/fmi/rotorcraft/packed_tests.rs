@@ -4,8 +4,8 @@
 
 use super::tests::{real, resources_packed_for};
 use super::Instance;
-use crate::fmi::core::logger::tests::{recording, Recorded};
 use crate::fmi::core::logger::Status;
+use crate::fmi::core::logger::{recording, Recorded};
 use crate::fmi::rotorcraft::model::MISMATCH_VALUE;
 use crate::fmi::rotorcraft::model_exchange::{DERIVATIVE_VR0, STATE_VR0};
 use crate::fmi::rotorcraft::variables::*;

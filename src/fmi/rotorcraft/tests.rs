@@ -2,8 +2,8 @@
 
 use super::Instance;
 use crate::fmi::core::instance::StatusKind;
-use crate::fmi::core::logger::tests::{recording, Recorded};
 use crate::fmi::core::logger::Status;
+use crate::fmi::core::logger::{recording, Recorded};
 use crate::fmi::core::serialize::Snapshot;
 use crate::fmi::core::state_machine::{Function, State};
 use crate::fmi::rotorcraft::model::with_inputs;

@@ -4,7 +4,7 @@
 //! the air-data geometry.
 
 use super::Instance;
-use crate::fmi::core::logger::tests::recording;
+use crate::fmi::core::logger::recording;
 use crate::fmi::core::logger::Status;
 use crate::fmi::core::state_machine::Function;
 use crate::fmi::rotorcraft::model::internal_step;

@@ -2,9 +2,9 @@
 //! laws at its inputs, the references are captured at the first step, FMU states restore.
 
 use super::*;
+use fmi_export::core::instance::Instance;
+use fmi_export::core::logger::{Logger, Sink, Status};
 use rotorcraft::control::autopilot::DEFAULT_GAINS;
-use rotorcraft::fmi::core::instance::Instance;
-use rotorcraft::fmi::core::logger::{Logger, Sink, Status};
 use std::cell::RefCell;
 use std::rc::Rc;
 
@@ -150,8 +150,8 @@ fn an_fmu_state_restores_the_integrators_and_the_references() {
         assert_eq!(i.do_step(k as f64 * 0.01, 0.01), Status::Ok);
     }
     let snap = i.get_fmu_state().1.unwrap();
-    let bytes = rotorcraft::fmi::core::serialize::to_bytes::<AutopilotModel>(&snap);
-    let back = rotorcraft::fmi::core::serialize::from_bytes::<AutopilotModel>(&bytes).unwrap();
+    let bytes = fmi_export::core::serialize::to_bytes::<AutopilotModel>(&snap);
+    let back = fmi_export::core::serialize::from_bytes::<AutopilotModel>(&bytes).unwrap();
     assert_eq!(back, snap);
     let y = outputs(&mut i);
     let (mut j, _) = instance();

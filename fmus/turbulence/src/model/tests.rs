@@ -2,8 +2,8 @@
 //! plain-Rust Dryden process of the seed, the checks name the variable, FMU states restore.
 
 use super::*;
-use rotorcraft::fmi::core::instance::Instance;
-use rotorcraft::fmi::core::logger::{Logger, Sink, Status};
+use fmi_export::core::instance::Instance;
+use fmi_export::core::logger::{Logger, Sink, Status};
 use rotorcraft::physics::turbulence::Conditions;
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -132,8 +132,8 @@ fn an_fmu_state_restores_the_process_and_its_bytes_round_trip() {
             outputs(&mut i)
         })
         .collect();
-    let bytes = rotorcraft::fmi::core::serialize::to_bytes::<TurbulenceModel>(&snap);
-    let back = rotorcraft::fmi::core::serialize::from_bytes::<TurbulenceModel>(&bytes).unwrap();
+    let bytes = fmi_export::core::serialize::to_bytes::<TurbulenceModel>(&snap);
+    let back = fmi_export::core::serialize::from_bytes::<TurbulenceModel>(&bytes).unwrap();
     assert_eq!(back, snap);
     let (mut j, _) = instance();
     assert_eq!(j.set_fmu_state(&back), Status::Ok);
@@ -144,7 +144,7 @@ fn an_fmu_state_restores_the_process_and_its_bytes_round_trip() {
     // A damaged state is rejected.
     let mut other = bytes.clone();
     other[24] ^= 1;
-    assert!(rotorcraft::fmi::core::serialize::from_bytes::<TurbulenceModel>(&other).is_err());
+    assert!(fmi_export::core::serialize::from_bytes::<TurbulenceModel>(&other).is_err());
 }
 
 #[test]
