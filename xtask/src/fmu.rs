@@ -135,6 +135,7 @@ pub fn package_for(ctx: &Ctx, target: &MeTarget) -> Result<PathBuf, String> {
     package_fmi3(ctx, &xml, &layout, &out_dir)?;
     if target.out_dir.is_none() {
         crate::control_fmus::package(ctx)?;
+        crate::example_fmu::package(ctx)?;
     }
     Ok(fmu2)
 }

@@ -36,6 +36,7 @@ use std::process::{Command, ExitCode, Stdio};
 mod bench_fmu;
 mod control_fmus;
 mod cosim;
+mod example_fmu;
 mod fmi3_description;
 mod fmu;
 mod importers;
@@ -52,12 +53,13 @@ commands:
   test              run every test: doctests, the FMU and its pytest suite, then nextest
                     (or cargo test)
   fmu [--aircraft NAME] [--n-v K] [--out DIR]
-                    build the release libraries and write target/fmu/Rotorcraft.fmu (FMI 2.0)
-                    and target/fmu/Rotorcraft3.fmu (FMI 3.0), both Co-Simulation and Model
-                    Exchange; the Model Exchange states are those of NAME with N_V = K
+                    build every FMU binary (cargo build --release --workspace), then
+                    write target/fmu/Rotorcraft.fmu (FMI 2.0) and target/fmu/Rotorcraft3.fmu
+                    (FMI 3.0), both Co-Simulation and Model Exchange; the Model Exchange states are those of NAME with N_V = K
                     (default bo105, 10), which also become the starts of aircraft and N_V
                     (the FMU flies them when no start is set);
-                    also target/fmu/Turbulence.fmu and Autopilot.fmu (FMI 2.0 CS);
+                    also target/fmu/Turbulence.fmu and Autopilot.fmu (FMI 2.0 CS), their
+                    FMI 3.0 builds and the exporter's example MassSpringDamper.fmu;
                     with --out DIR only the two rotorcraft FMUs, into DIR
   fmu-unpack        fmu, then unpack it to target/fmu/unpacked (for tests/fmu_robustness.rs)
   importers         install the independent importers of tests/fmu/test_importers.py if

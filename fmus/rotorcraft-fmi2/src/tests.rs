@@ -435,7 +435,12 @@ fn a_missing_resources_directory_is_logged() {
 
     let m = Messages::default();
     let cb = callbacks(&m);
-    let dir = CString::new(format!("file://{}/aircraft", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    // The workspace's aircraft directory (this crate is fmus/rotorcraft-fmi2).
+    let dir = CString::new(format!(
+        "file://{}/../../aircraft",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
     let c = unsafe {
         fmi2Instantiate(
             c"inst".as_ptr(),
