@@ -130,7 +130,7 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T],
     }
 }
 
-/// The mutable slice behind `p`, as [`slice`].
+/// The mutable slice behind `p`, as [`slice`](fn@slice).
 pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
     if n == 0 {
         Ok(&mut [])

@@ -5,7 +5,7 @@
 //!   variable table (GUID, model identifier, one `VR_<NAME>` constant per variable, the
 //!   `VARIABLES` table over `fmi_export::core::table`, the log categories and an exhaustive
 //!   `Var` enum, so that a variable the model does not serve does not compile);
-//! - [`package`] (feature `package`): for the tool that packs the `.fmu` (e.g. an xtask): the
+//! - `package` (feature `package`): for the tool that packs the `.fmu` (e.g. an xtask): the
 //!   FMI 3.0 description from the FMI 2.0 one, the documentation page, the exported-symbol
 //!   check and the archive.
 //!

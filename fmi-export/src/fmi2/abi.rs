@@ -4,9 +4,9 @@
 //! few lines: a cdylib crate whose source is one invocation.
 //!
 //! They only translate: pointers to slices and strings, C enums to Rust ones, and back; the
-//! behaviour is [`Instance`]'s. Every entry point runs under `catch_unwind` (a panic becomes
-//! fmi2Fatal and a log message, never an unwind into C); a null instance is fmi2Error, and so
-//! is a null array with nvr > 0 (with a log message). No function keeps global state, so
+//! behaviour is [`Instance`](crate::core::instance::Instance)'s. Every entry point runs under
+//! `catch_unwind` (a panic becomes fmi2Fatal and a log message, never an unwind into C); a null
+//! instance is fmi2Error, and so is a null array with nvr > 0 (with a log message). No function keeps global state, so
 //! instances are independent, also on different threads.
 //!
 //! FMU states: see [`crate::cabi`] (shared with FMI 3.0).
