@@ -780,3 +780,6 @@ pub fn generate_for_fmu(xml: &str, display_units: &[(&str, &str)]) {
     let out = Path::new(&out_dir).join("variables.rs");
     std::fs::write(&out, code).unwrap_or_else(|e| panic!("cannot write {}: {e}", out.display()));
 }
+
+#[cfg(test)]
+mod tests;

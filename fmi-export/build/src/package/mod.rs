@@ -246,16 +246,27 @@ pub fn write_zip(path: &Path, entries: &[Entry]) -> Result<(), String> {
 }
 
 /// The dynamic symbols the library defines, by `nm -D --defined-only`; every one must be a
-/// function of FMI version `prefix` ("fmi2", "fmi3"): rustc's cdylib exports only the
+/// function of FMI version `prefix` ("fmi2", "fmi3"). A missing library, or one nm cannot read,
+/// is an error; without nm the check is skipped with a message. rustc's cdylib exports only the
 /// `#[no_mangle]` entry points (the exact sets are for the FMU's own tests to check).
 pub fn check_exports(library: &Path, prefix: &str) -> Result<(), String> {
+    if !library.is_file() {
+        return Err(format!("{} is missing: build it first", library.display()));
+    }
     let out = match Command::new("nm")
         .args(["-D", "--defined-only"])
         .arg(library)
         .output()
     {
         Ok(o) if o.status.success() => o,
-        _ => {
+        Ok(o) => {
+            return Err(format!(
+                "{}: nm cannot read its symbols: {}",
+                library.display(),
+                String::from_utf8_lossy(&o.stderr).trim()
+            ))
+        }
+        Err(_) => {
             eprintln!("nm not available, exported symbols not checked");
             return Ok(());
         }
@@ -391,6 +402,43 @@ impl Archive {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_library_that_is_missing_or_not_one_is_an_error() {
+        let dir = std::env::temp_dir().join(format!("fmi-export-nm-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let missing = dir.join("libnone.so");
+        let e = check_exports(&missing, "fmi2").unwrap_err();
+        assert!(e.contains("is missing"), "{e}");
+        let text = dir.join("libtext.so");
+        std::fs::write(&text, "not an ELF file").unwrap();
+        if Command::new("nm").arg("--version").output().is_ok() {
+            let e = Archive::new("<x/>", "x.xml", &text, FmiVersion::V2).unwrap_err();
+            assert!(e.contains("no <CoSimulation"), "the description first: {e}");
+            let e = check_exports(&text, "fmi2").unwrap_err();
+            assert!(e.contains("nm cannot read its symbols"), "{e}");
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// The check rejects a real shared library with other symbols: this process's libc.
+    #[test]
+    fn a_library_with_other_symbols_is_rejected() {
+        let maps = std::fs::read_to_string("/proc/self/maps").unwrap();
+        let libc = maps
+            .lines()
+            .filter_map(|l| l.split_whitespace().nth(5))
+            .find(|p| p.contains("libc.so"))
+            .expect("a dynamically linked test binary maps libc");
+        if Command::new("nm").arg("--version").output().is_ok() {
+            let e = check_exports(Path::new(libc), "fmi2").unwrap_err();
+            assert!(
+                e.contains("exports symbols that are not fmi2 functions"),
+                "{e}"
+            );
+            assert!(e.contains("\"malloc@@GLIBC"), "{e}");
+        }
+    }
 
     #[test]
     fn the_zip_is_deflated_without_zip64() {
