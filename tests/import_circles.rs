@@ -151,6 +151,7 @@ fn no_import_circle_in_src_or_xtask() {
         "xtask/src",
         "fmi-export/src",
         "fmi-export/build/src",
+        "fmi-export/examples/mass-spring-damper/src",
         "fmus/autopilot/src",
         "fmus/turbulence/src",
     ] {

@@ -4,9 +4,13 @@ is the closed-form response of m x'' + c x' + k x = F."""
 
 import numpy as np
 import pytest
+import subprocess
+import zipfile
+
 from conftest import ROOT
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
+from test_conformance import FMI2_FUNCTIONS
 
 FMU = ROOT / "target" / "fmu" / "MassSpringDamper.fmu"
 
@@ -25,6 +29,15 @@ def test_the_description_is_the_examples(fmu):
     md = read_model_description(fmu)
     assert md.coSimulation.modelIdentifier == "MassSpringDamper"
     assert [v.name for v in md.modelVariables] == ["m", "k", "c", "x0", "v0", "F", "x", "v"]
+
+
+def test_its_binary_exports_exactly_the_fmi2_functions(fmu, tmp_path):
+    with zipfile.ZipFile(fmu) as z:
+        so = tmp_path / "MassSpringDamper.so"
+        so.write_bytes(z.read("binaries/linux64/MassSpringDamper.so"))
+    out = subprocess.run(["nm", "-D", "--defined-only", str(so)],
+                         capture_output=True, text=True, check=True).stdout
+    assert {line.split()[-1] for line in out.splitlines() if line.strip()} == FMI2_FUNCTIONS
 
 
 def test_the_free_response_is_the_damped_oscillation(fmu):
