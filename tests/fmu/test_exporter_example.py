@@ -4,15 +4,19 @@ is the closed-form response of m x'' + c x' + k x = F."""
 
 import numpy as np
 import pytest
+import os
 import subprocess
 import zipfile
+from pathlib import Path
 
 from conftest import ROOT
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 from test_conformance import FMI2_FUNCTIONS
 
-FMU = ROOT / "target" / "fmu" / "MassSpringDamper.fmu"
+# Beside the rotorcraft's FMU ($ROTORCRAFT_FMU), where `cargo xtask fmu` packs every FMU.
+FMU = Path(os.environ.get("ROTORCRAFT_FMU", ROOT / "target" / "fmu" / "Rotorcraft.fmu")).parent \
+    / "MassSpringDamper.fmu"
 
 
 @pytest.fixture(scope="module")

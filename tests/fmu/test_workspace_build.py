@@ -2,6 +2,7 @@
 `cargo xtask fmu` runs before packing) exports exactly the functions of its FMI version, and the
 packed FMUs carry those very binaries."""
 
+import os
 import subprocess
 import tomllib
 import zipfile
@@ -12,8 +13,10 @@ from conftest import ROOT
 from test_conformance import FMI2_FUNCTIONS
 from test_fmi3 import FMI3_FUNCTIONS
 
-RELEASE = ROOT / "target" / "release"
-FMU_DIR = ROOT / "target" / "fmu"
+TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+RELEASE = TARGET / "release"
+# Where `cargo xtask fmu` packed them (the directory of $ROTORCRAFT_FMU).
+FMU_DIR = Path(os.environ.get("ROTORCRAFT_FMU", TARGET / "fmu" / "Rotorcraft.fmu")).parent
 
 # (library of the plain build, its FMI version, the FMU that packs it, the binary's path there)
 BINARIES = [
