@@ -24,6 +24,9 @@
 //! - `bench-fmu`: a 60 s co-simulation at a 0.01 s communication step through fmpy against the
 //!   same run through the Rust API, N_V = 0, 5, 10, 15: real-time factors and FMI overhead.
 //!
+//! - `docs`: write the FMU variable tables `docs/fmu-variables.md` from the model
+//!   descriptions; `docs --check` fails when they are stale (so does a test).
+//!
 //! Dependencies: `zip` and `quick-xml` for the FMU, nothing else. Each step prints its command
 //! before running it; a failing step stops the run with a one-line message and a non-zero exit
 //! code.
@@ -36,6 +39,7 @@ use std::process::{Command, ExitCode, Stdio};
 mod bench_fmu;
 mod control_fmus;
 mod cosim;
+mod docs;
 mod fmi3_description;
 mod fmu;
 mod importers;
@@ -80,6 +84,8 @@ commands:
   bench [ARGS...]   run the criterion benchmark benches/model.rs (ARGS go to criterion)
   bench-fmu         time a 60 s co-simulation through fmpy against the Rust API (N_V = 0, 5,
                     10, 15): real-time factors and FMI overhead per step
+  docs [--check]    write docs/fmu-variables.md (the FMU variable tables) from the model
+                    descriptions; --check fails when it is stale
   help              print this text";
 
 /// One step of a task: a name for messages and the function that runs it.
@@ -129,6 +135,7 @@ fn main() -> ExitCode {
         Some("paper") => paper::run_study(&ctx),
         Some("bench-fmu") => bench_fmu::run(&ctx),
         Some("cosim") => cosim::run_cosim(&ctx),
+        Some("docs") => docs::run(&ctx),
         Some("help" | "-h" | "--help") => {
             println!("{USAGE}");
             Ok(())
