@@ -132,7 +132,7 @@ mod tests {
         let paths = descriptions(&root()).unwrap();
         assert!(paths.len() >= 3, "{paths:?}");
         for path in paths {
-            let xml = std::fs::read_to_string(root().join(path)).unwrap();
+            let xml = std::fs::read_to_string(root().join(&path)).unwrap();
             let d = read_description(&xml).unwrap();
             assert!(d.variables.len() > 3, "{path}: too few variables read");
             for v in d.variables {
@@ -145,6 +145,35 @@ mod tests {
         }
     }
 
+    /// Every relative link of the README and the guide points at a file that exists.
+    #[test]
+    fn every_relative_link_resolves() {
+        let root = root();
+        let mut pages = vec![root.join("README.md")];
+        for entry in std::fs::read_dir(root.join("docs")).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "md") {
+                pages.push(path);
+            }
+        }
+        assert!(pages.len() > 10, "{pages:?}");
+        let mut broken = Vec::new();
+        for page in &pages {
+            let text = std::fs::read_to_string(page).unwrap();
+            for (_, rest) in text.match_indices("](").map(|(i, _)| ((), &text[i + 2..])) {
+                let target = rest.split(')').next().unwrap_or_default();
+                let file = target.split('#').next().unwrap_or_default();
+                if file.is_empty() || file.contains("://") || file.contains(' ') {
+                    continue;
+                }
+                if !page.parent().unwrap().join(file).exists() {
+                    broken.push(format!("{}: {target}", page.display()));
+                }
+            }
+        }
+        assert!(broken.is_empty(), "broken links:\n{}", broken.join("\n"));
+    }
+
     #[test]
     fn a_bar_in_a_description_stays_inside_its_cell() {
         let v = DocVariable {
@@ -153,6 +182,11 @@ mod tests {
             description: "a | b".into(),
             ..Default::default()
         };
-        assert_eq!(row(&v).matches(" | ").count(), 7);
+        let r = row(&v);
+        let bars = r
+            .match_indices('|')
+            .filter(|(i, _)| !r[..*i].ends_with('\\'));
+        assert_eq!(bars.count(), 8, "{r}");
+        assert!(r.contains("a \\| b"), "{r}");
     }
 }
