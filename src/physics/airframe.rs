@@ -105,7 +105,7 @@ const STALL_BLEND: f64 = 0.5;
 impl Surface {
     /// (C_L, C_D) at angle of attack `alpha` (rad, any value). Up to the stall cap
     /// (|a alpha| <= C_Lmax, reverse flow mapped by [`reverse_flow_angle`]) linear lift and no
-    /// drag; past it a smooth blend, over [`STALL_BLEND`] of C_L, to the flat plate
+    /// drag; past it a smooth blend, over `STALL_BLEND` of C_L, to the flat plate
     /// C_N = C_D90 sin alpha, C_L = C_N cos alpha, C_D = C_N sin alpha (a surface in a rotor's
     /// downwash at low speed works near 90 deg: mostly drag, the download).
     pub fn coefficients(&self, alpha: f64) -> (f64, f64) {

@@ -1,5 +1,5 @@
-//! An FMU state of the rotorcraft taken and restored: [`RotorcraftModel::snapshot_now`] and
-//! [`RotorcraftModel::restore_from`] between the running model and its [`RotorcraftSnapshot`]
+//! An FMU state of the rotorcraft taken and restored: `RotorcraftModel::snapshot_now` and
+//! `RotorcraftModel::restore_from` between the running model and its [`RotorcraftSnapshot`]
 //! (whose bytes are the `snapshot` module's).
 
 use super::model::{n_v_error, RotorcraftModel, Run};

@@ -383,7 +383,7 @@ fn number(token: &str) -> Option<f64> {
     token.parse().ok()
 }
 
-/// How [`write`] lays the numbers out.
+/// How [`write()`] lays the numbers out.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Layout {
     /// The standard fixed layout: 7-column fields, nine per line, each with a leading blank.

@@ -172,7 +172,7 @@ pub struct Grid3 {
 
 impl Grid3 {
     /// A grid over `alpha` (at least 2 nodes, any unit; the caller queries in the same) and
-    /// `mach` nodes with the values `at(i, j)` at (alpha[i], mach[j]).
+    /// `mach` nodes with the values `at(i, j)` at (`alpha[i]`, `mach[j]`).
     pub fn new(alpha: Vec<f64>, mach: Vec<f64>, at: impl Fn(usize, usize) -> [f64; 3]) -> Grid3 {
         assert!(alpha.len() >= 2 && !mach.is_empty());
         let single = mach.len() == 1;
