@@ -5,7 +5,8 @@
 use std::path::PathBuf;
 
 pub use fmi_export_build::package::{
-    documentation_page, html_escape, read_description, Archive, Description, FmiVersion,
+    documentation_page, html_escape, read_description, Archive, Description, DocVariable,
+    FmiVersion,
 };
 
 use crate::Ctx;
