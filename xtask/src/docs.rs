@@ -174,6 +174,57 @@ mod tests {
         assert!(broken.is_empty(), "broken links:\n{}", broken.join("\n"));
     }
 
+    /// Every file of the repository the README and the guide name in backticks
+    /// (`src/...`, `tests/...`, ...) exists.
+    #[test]
+    fn every_named_repository_file_exists() {
+        let root = root();
+        let mut pages = vec![root.join("README.md")];
+        for entry in std::fs::read_dir(root.join("docs")).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "md") {
+                pages.push(path);
+            }
+        }
+        let tops = [
+            "src/",
+            "tests/",
+            "xtask/",
+            "fmi-export/",
+            "fmus/",
+            "fmi3/",
+            "aircraft/",
+            "docs/",
+            "benches/",
+            "examples/",
+            "modelDescription/",
+            "python/",
+        ];
+        let mut missing = Vec::new();
+        let mut named = 0;
+        for page in &pages {
+            let text = std::fs::read_to_string(page).unwrap();
+            for quoted in text.split('`').skip(1).step_by(2) {
+                let is_file = quoted.rsplit('/').next().is_some_and(|f| {
+                    [".rs", ".py", ".c", ".toml", ".xml", ".md"]
+                        .iter()
+                        .any(|x| f.ends_with(x))
+                });
+                if tops.iter().any(|t| quoted.starts_with(t))
+                    && is_file
+                    && !quoted.contains(|c: char| c.is_whitespace() || "*<>{}".contains(c))
+                {
+                    named += 1;
+                    if !root.join(quoted).exists() {
+                        missing.push(format!("{}: {quoted}", page.display()));
+                    }
+                }
+            }
+        }
+        assert!(named > 50, "only {named} files named");
+        assert!(missing.is_empty(), "missing files:\n{}", missing.join("\n"));
+    }
+
     #[test]
     fn a_bar_in_a_description_stays_inside_its_cell() {
         let v = DocVariable {
