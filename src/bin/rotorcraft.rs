@@ -7,12 +7,12 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
+use rotorcraft::analysis::api;
 use rotorcraft::analysis::condition::{FlightCondition, KNOT};
-use rotorcraft::analysis::linearize::{linearize, LinearModel, LinearizationMethod};
+use rotorcraft::analysis::linearize::{linearize, LinearizationMethod};
 use rotorcraft::analysis::sweep::{database, sweep, Grid, SweepOptions};
-use rotorcraft::analysis::trim::{trim, TrimMethod, TrimOptions, TrimReport};
-use rotorcraft::physics::output_names::Output;
-use rotorcraft::{BladeMode, Controls, Model, VirtualFlap};
+use rotorcraft::analysis::trim::{trim, TrimOptions, TrimReport};
+use rotorcraft::{Controls, Model, VirtualFlap};
 use serde_json::{json, Value};
 use std::io::Write as _;
 use std::process::ExitCode;
@@ -74,43 +74,22 @@ enum Command {
     Sweep(SweepArgs),
 }
 
-/// `real` (N_V = 0) or a number of virtual blades.
-fn parse_blades(s: &str) -> Result<usize, String> {
-    if s.eq_ignore_ascii_case("real") {
-        return Ok(0);
-    }
-    s.parse::<usize>()
-        .map_err(|_| format!("expected `real` or a number of virtual blades, got `{s}`"))
-}
-
 #[derive(Args, Clone)]
 struct ModelArgs {
     /// Built-in aircraft name (bo105, aw09) or path to a TOML config file.
     #[arg(long)]
     aircraft: String,
     /// `real` for the real blades (N_V = 0) or the number of virtual blades N_V >= N.
-    #[arg(long, value_parser = parse_blades)]
+    #[arg(long, value_parser = api::parse_blades)]
     blades: usize,
     /// Flap coordinates of virtual blades: `auto` (the paper's for N_V = N, harmonics 0..H
     /// above), `paper` (the real rotor's N coordinates) or a harmonic order H.
-    #[arg(long, default_value = "auto", value_parser = parse_flap)]
+    #[arg(long, default_value = "auto", value_parser = api::parse_flap)]
     flap_coordinates: VirtualFlap,
     /// Nacelle angle of a tiltrotor, deg: 90 helicopter mode (the default), 0 airplane mode,
     /// 0 .. 95. Refused for an aircraft without tilting nacelles.
     #[arg(long, allow_negative_numbers = true)]
     nacelle: Option<f64>,
-}
-
-/// `auto`, `paper` or a harmonic order H.
-fn parse_flap(s: &str) -> Result<VirtualFlap, String> {
-    match s.to_ascii_lowercase().as_str() {
-        "auto" => Ok(VirtualFlap::Auto),
-        "paper" => Ok(VirtualFlap::Paper),
-        other => other
-            .parse::<usize>()
-            .map(VirtualFlap::Harmonics)
-            .map_err(|_| format!("expected `auto`, `paper` or a harmonic order H, got `{s}`")),
-    }
 }
 
 #[derive(Args, Clone)]
@@ -277,14 +256,13 @@ fn main() -> ExitCode {
 
 fn load(m: &ModelArgs) -> Result<Model, Failure> {
     let config = rotorcraft::physics::config::load_aircraft(&m.aircraft)?;
-    let mut model = Model::with_flap(&config, BladeMode::from_n_v(m.blades), m.flap_coordinates)?;
-    if model.has_nacelles() || m.nacelle.is_some() {
-        let deg = m.nacelle.unwrap_or(90.0);
-        model
-            .set_nacelle(deg.to_radians())
-            .map_err(|e| Failure(format!("--nacelle {deg}: {e}")))?;
-    }
-    Ok(model)
+    Ok(api::model_for(
+        &config,
+        m.blades,
+        m.flap_coordinates,
+        m.nacelle,
+        "--nacelle",
+    )?)
 }
 
 /// The flight condition in SI, checked (speed 0 .. `max_speed` m/s, the aircraft's limit
@@ -293,93 +271,15 @@ fn condition_for(c: &ConditionArgs, max_speed: f64) -> Result<FlightCondition, F
     let speed = c
         .speed
         .ok_or_else(|| Failure("--speed is required (or linearize --state FILE)".into()))?;
-    let values = [
-        ("--speed", speed),
-        ("--altitude", c.altitude),
-        ("--gamma", c.gamma),
-        ("--turn-rate", c.turn_rate),
-        ("--sideslip", c.sideslip),
-        ("--pitch-rate", c.pitch_rate),
-    ];
-    if let Some((name, v)) = values.iter().find(|(_, v)| !v.is_finite()) {
-        return Err(Failure(format!("{name} must be a finite number, got {v}")));
-    }
-    if speed < 0.0 || speed * KNOT > max_speed {
-        return Err(Failure(format!(
-            "speed {} kt is out of range: this aircraft trims at 0 .. {:.0} kt",
-            speed,
-            max_speed / KNOT
-        )));
-    }
-    let fc = FlightCondition {
-        airspeed: speed * KNOT,
-        altitude: c.altitude * FOOT,
-        gamma: c.gamma.to_radians(),
-        turn_rate: c.turn_rate.to_radians(),
-        sideslip: c.sideslip.to_radians(),
-        pitch_rate: c.pitch_rate.to_radians(),
+    let args = api::ConditionArgs {
+        speed_kt: ("--speed", speed),
+        altitude_m: ("--altitude", c.altitude * FOOT),
+        gamma_deg: ("--gamma", c.gamma),
+        turn_rate_deg_s: ("--turn-rate", c.turn_rate),
+        sideslip_deg: ("--sideslip", c.sideslip),
+        pitch_rate_deg_s: ("--pitch-rate", c.pitch_rate),
     };
-    fc.validate_for(max_speed)?;
-    Ok(fc)
-}
-
-/// The JSON object of one trim (DESIGN.md 7 keys plus method, n_v, aircraft, speed_kt).
-fn trim_json(model: &Model, aircraft: &str, speed_kt: f64, r: &TrimReport) -> Value {
-    let o = |out: Output| r.output(out);
-    let d = |out: Output| o(out).to_degrees();
-    json!({
-        "aircraft": aircraft,
-        "n_v": model.mode.n_v(),
-        "speed_kt": speed_kt,
-        "converged": true,
-        "method": match r.method { TrimMethod::Virtual => "virtual", TrimMethod::Periodic => "periodic" },
-        "iterations": r.iterations,
-        "residual": r.residual,
-        "wall_time_s": r.wall_time_s,
-        "periodicity_error": r.periodicity_error,
-        "controls_deg": {
-            "theta0": r.point.controls.theta0.to_degrees(),
-            "theta1s": r.point.controls.theta1s.to_degrees(),
-            "theta1c": r.point.controls.theta1c.to_degrees(),
-            "theta0tr": r.point.controls.theta0tr.to_degrees(),
-        },
-        "attitude_deg": { "phi": d(Output::Phi), "theta": d(Output::Theta) },
-        "flapping_deg": flapping_json(model, r),
-        "power_kw": o(Output::Power) / 1000.0,
-        "engine_power_kw": o(Output::EnginePower) / 1000.0,
-        "controls_rad": {
-            "theta0": r.point.controls.theta0,
-            "theta1s": r.point.controls.theta1s,
-            "theta1c": r.point.controls.theta1c,
-            "theta0tr": r.point.controls.theta0tr,
-        },
-        "state": r.point.state,
-        "state_names": model.state_names(),
-    })
-}
-
-/// `flapping_deg`: beta0, beta1c, beta1s (the rotor outputs), then blade 1's higher flap
-/// harmonics over a revolution, beta2c, beta2s, ... up to the order the virtual blades carry
-/// (at least 2, and N/2 for real blades).
-fn flapping_json(model: &Model, r: &TrimReport) -> Value {
-    use rotorcraft::analysis::harmonics::blade_flap_harmonics;
-    use rotorcraft::physics::rotor::mbc::FlapBasis;
-    let d = |out: Output| r.output(out).to_degrees();
-    let mut v = json!({
-        "beta0": d(Output::Beta0),
-        "beta1c": d(Output::Beta1c),
-        "beta1s": d(Output::Beta1s),
-    });
-    let order = match model.rotors[0].basis {
-        FlapBasis::Harmonics(h) => h,
-        FlapBasis::Real(n) => n / 2,
-    }
-    .max(2);
-    let h = blade_flap_harmonics(model, &r.point.state, &r.point.controls, order);
-    for (name, value) in h.named().into_iter().skip(3) {
-        v[name] = json!(value.to_degrees());
-    }
-    v
+    Ok(api::condition(&args, max_speed)?)
 }
 
 fn print_trim_table(v: &Value) {
@@ -440,7 +340,7 @@ fn run_trim(a: &TrimArgs) -> Result<(), Failure> {
     let model = load(&a.model)?;
     let c = condition_for(&a.condition, model.config.max_airspeed())?;
     let r = do_trim(&model, &c, &TrimOptions::default())?;
-    let v = trim_json(
+    let v = api::trim_json(
         &model,
         &a.model.aircraft,
         a.condition.speed.unwrap_or(0.0),
@@ -452,40 +352,6 @@ fn run_trim(a: &TrimArgs) -> Result<(), Failure> {
         print_trim_table(&v);
     }
     Ok(())
-}
-
-fn rows(m: &nalgebra::DMatrix<f64>) -> Value {
-    Value::Array(
-        (0..m.nrows())
-            .map(|i| Value::Array((0..m.ncols()).map(|j| json!(m[(i, j)])).collect()))
-            .collect(),
-    )
-}
-
-fn linear_json(lin: &LinearModel) -> Value {
-    let modes = lin.modes();
-    json!({
-        "states": lin.states,
-        "inputs": lin.inputs,
-        "outputs": lin.outputs,
-        "A": rows(&lin.a),
-        "B": rows(&lin.b),
-        "C": rows(&lin.c),
-        "D": rows(&lin.d),
-        "x_op": lin.x_op,
-        "y_op": lin.y_op,
-        "eigenvalues": modes.iter().map(|m| json!({"re": m.re, "im": m.im})).collect::<Vec<_>>(),
-        "modes": modes.iter().map(|m| json!({
-            "re": m.re,
-            "im": m.im,
-            "natural_frequency": m.natural_frequency,
-            "damping_ratio": m.damping_ratio,
-            "period_s": m.period,
-            "time_to_half_s": m.time_to_half,
-            "time_to_double_s": m.time_to_double,
-            "label": m.label,
-        })).collect::<Vec<_>>(),
-    })
 }
 
 /// The point of `linearize --state FILE`: a JSON object with `state` and `controls_rad`
@@ -594,12 +460,12 @@ fn run_linearize(a: &LinearizeArgs) -> Result<(), Failure> {
         None => format!("{} kt", a.condition.speed.unwrap_or(0.0)),
     };
     if a.json {
-        let mut v = linear_json(&lin);
+        let mut v = api::linear_json(&lin);
         v["method"] = json!(method.name());
         v["reduced"] = json!(a.reduce.is_some());
         match &trimmed {
             Some(r) => {
-                v["trim"] = trim_json(
+                v["trim"] = api::trim_json(
                     &model,
                     &a.model.aircraft,
                     a.condition.speed.unwrap_or(0.0),
@@ -774,7 +640,7 @@ fn run_sweep(a: &SweepArgs) -> Result<(), Failure> {
         .iter()
         .map(|r| {
             let mut v = match &r.trim {
-                Ok(t) => trim_json(
+                Ok(t) => api::trim_json(
                     &models[r.point.index[0]],
                     &a.model.aircraft,
                     speeds[r.point.index[4]],

@@ -21,6 +21,9 @@
 //! - `cosim`: the closed loop of the rotorcraft, autopilot and turbulence FMUs
 //!   (`xtask/cosim/cosim.py`): `target/cosim/report.md`, the SSP and OSP system files; with
 //!   `--campaign` the Dask Monte Carlo, stored run by run (`target/cosim/campaign/store`).
+//! - `wheel`: the Python package `python/` (PyO3, `import rotorcraft`) built by maturin into
+//!   `target/wheels/`; `test` also installs it into a fresh venv, imports it there and runs its
+//!   pytest suite `python/tests` (`wheel.rs`).
 //! - `bench-fmu`: a 60 s co-simulation at a 0.01 s communication step through fmpy against the
 //!   same run through the Rust API, N_V = 0, 5, 10, 15: real-time factors and FMI overhead.
 //!
@@ -44,6 +47,7 @@ mod packaging;
 mod paper;
 mod python;
 mod robust;
+mod wheel;
 
 const USAGE: &str = "\
 usage: cargo xtask <command>
@@ -80,6 +84,8 @@ commands:
   bench [ARGS...]   run the criterion benchmark benches/model.rs (ARGS go to criterion)
   bench-fmu         time a 60 s co-simulation through fmpy against the Rust API (N_V = 0, 5,
                     10, 15): real-time factors and FMI overhead per step
+  wheel             build the Python package python/ (`import rotorcraft`) into a wheel in
+                    target/wheels/ with maturin from target/venv
   help              print this text";
 
 /// One step of a task: a name for messages and the function that runs it.
@@ -95,6 +101,7 @@ const TEST_STEPS: &[Step] = &[
     ("FMU valgrind memcheck", robust::valgrind),
     ("independent importers", importers::ensure),
     ("FMU pytest suite", test_fmu),
+    ("Python package", wheel::test),
     ("workspace tests", test_workspace),
 ];
 
@@ -129,6 +136,7 @@ fn main() -> ExitCode {
         Some("paper") => paper::run_study(&ctx),
         Some("bench-fmu") => bench_fmu::run(&ctx),
         Some("cosim") => cosim::run_cosim(&ctx),
+        Some("wheel") => wheel::run_wheel(&ctx),
         Some("help" | "-h" | "--help") => {
             println!("{USAGE}");
             Ok(())

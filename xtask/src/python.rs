@@ -46,6 +46,41 @@ fn works(python: &Path, args: &[&str]) -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
+/// A new venv at `venv` (an old one there is removed first), with pip; returns its interpreter.
+/// `python3 -m venv`, else `virtualenv` (installed with `pip install --user` if missing).
+pub fn make_venv(ctx: &Ctx, venv: &Path) -> Result<PathBuf, String> {
+    let base = base_python();
+    let python = venv_python(venv);
+    if venv.exists() {
+        std::fs::remove_dir_all(venv)
+            .map_err(|e| format!("cannot remove the old {}: {e}", venv.display()))?;
+    }
+    let venv_str = venv.to_string_lossy().into_owned();
+    let base_os = base.clone().into();
+    let created = run(ctx, &base_os, &["-m", "venv", &venv_str]).is_ok()
+        && works(&python, &["-m", "pip", "--version"]);
+    if !created {
+        eprintln!("xtask: `{base} -m venv` did not give a venv with pip; trying virtualenv");
+        let _ = std::fs::remove_dir_all(venv);
+        if !works(Path::new(&base), &["-m", "virtualenv", "--version"]) {
+            run(
+                ctx,
+                &base_os,
+                &[
+                    "-m",
+                    "pip",
+                    "install",
+                    "--user",
+                    "--disable-pip-version-check",
+                    "virtualenv",
+                ],
+            )?;
+        }
+        run(ctx, &base_os, &["-m", "virtualenv", &venv_str])?;
+    }
+    Ok(python)
+}
+
 /// Make sure `target/venv` exists with the pinned requirements; returns its interpreter.
 pub fn ensure_venv(ctx: &Ctx) -> Result<PathBuf, String> {
     let venv = ctx.root.join("target").join("venv");
@@ -65,33 +100,7 @@ pub fn ensure_venv(ctx: &Ctx) -> Result<PathBuf, String> {
         );
         return Ok(python);
     }
-    if venv.exists() {
-        std::fs::remove_dir_all(&venv)
-            .map_err(|e| format!("cannot remove the old {}: {e}", venv.display()))?;
-    }
-    let venv_str = venv.to_string_lossy().into_owned();
-    let base_os = base.clone().into();
-    let created = run(ctx, &base_os, &["-m", "venv", &venv_str]).is_ok()
-        && works(&python, &["-m", "pip", "--version"]);
-    if !created {
-        eprintln!("xtask: `{base} -m venv` did not give a venv with pip; trying virtualenv");
-        let _ = std::fs::remove_dir_all(&venv);
-        if !works(Path::new(&base), &["-m", "virtualenv", "--version"]) {
-            run(
-                ctx,
-                &base_os,
-                &[
-                    "-m",
-                    "pip",
-                    "install",
-                    "--user",
-                    "--disable-pip-version-check",
-                    "virtualenv",
-                ],
-            )?;
-        }
-        run(ctx, &base_os, &["-m", "virtualenv", &venv_str])?;
-    }
+    make_venv(ctx, &venv)?;
     let python_os = python.clone().into_os_string();
     let req = requirements.to_string_lossy().into_owned();
     run(
@@ -139,6 +148,9 @@ mod tests {
             "dask",
             "distributed",
             "pyarrow",
+            "maturin",
+            "control",
+            "jsbsim",
         ] {
             assert!(
                 lines.iter().any(|l| l
