@@ -1,11 +1,29 @@
-"""The `rotorcraft` CLI (DESIGN.md 7) as the study calls it: trim and linearize, JSON out."""
+"""The `rotorcraft` CLI (DESIGN.md 7) as the study calls it: trim and linearize, JSON out.
 
-import json
-import subprocess
+The calls run in this process through the Python package (`import rotorcraft`, python/,
+installed into the venv by `cargo xtask paper`), which gives the CLI's JSON objects for the
+same arguments; the command lines (`shell`) stay what a reader pastes to reproduce a number.
+"""
+
+import argparse
 
 
 def number(value):
     return value if isinstance(value, str) else f"{value:g}"
+
+
+FOOT = 0.3048
+
+# The CLI arguments the study passes (`Cli.command` and its extras).
+_ARGS = argparse.ArgumentParser(prog="rotorcraft", add_help=False)
+_ARGS.add_argument("verb", choices=["trim", "linearize"])
+for _flag in ["--aircraft", "--speed", "--blades"]:
+    _ARGS.add_argument(_flag, required=True)
+_ARGS.add_argument("--altitude", default="0")
+_ARGS.add_argument("--flap-coordinates", default="auto")
+_ARGS.add_argument("--nacelle")
+_ARGS.add_argument("--method", default="classical")
+_ARGS.add_argument("--reduce")
 
 
 class Cli:
@@ -13,10 +31,21 @@ class Cli:
         self.binary = str(binary)
 
     def _json(self, args):
-        done = subprocess.run([self.binary, *args, "--json"], capture_output=True, text=True)
-        if done.returncode != 0:
-            raise RuntimeError(f"rotorcraft {' '.join(args)}: {done.stderr.strip()}")
-        return json.loads(done.stdout)
+        """What `rotorcraft ARGS --json` prints, from the package."""
+        import rotorcraft
+
+        a = _ARGS.parse_args(args)
+        case = dict(speed_kt=float(a.speed), altitude_m=float(a.altitude) * FOOT,
+                    blades=a.blades if a.blades == "real" else int(a.blades),
+                    flap_coordinates=a.flap_coordinates,
+                    nacelle_deg=None if a.nacelle is None else float(a.nacelle))
+        try:
+            if a.verb == "trim":
+                return rotorcraft.trim(a.aircraft, **case).to_dict()
+            return rotorcraft.linearize(a.aircraft, **case, method=a.method,
+                                        reduce=a.reduce).to_dict()
+        except rotorcraft.RotorcraftError as e:
+            raise RuntimeError(f"rotorcraft {' '.join(args)}: rotorcraft: error: {e}") from e
 
     @staticmethod
     def blades(n_v):

@@ -1,9 +1,10 @@
 //! `cargo xtask paper`: the virtual-blades study report (issue 5).
 //!
-//! Packs the FMU, builds the release CLI, makes the Python environment and runs
+//! Packs the FMU, builds the release CLI, makes the Python environment with the package
+//! `rotorcraft` (python/, `cargo xtask wheel`) installed, and runs
 //! `xtask/paper/study.py`, which writes `target/paper/report.md` and its PNG figures.
 
-use crate::{fmu, python, run, Ctx};
+use crate::{fmu, run, Ctx};
 
 /// Where the report goes, relative to the workspace root.
 pub const REPORT_DIR: &str = "target/paper";
@@ -16,7 +17,8 @@ pub fn run_study(ctx: &Ctx) -> Result<(), String> {
         &["build", "--release", "--bin", "rotorcraft"],
     )?;
     let cli = ctx.root.join("target").join("release").join("rotorcraft");
-    let python = python::ensure_venv(ctx)?.into_os_string();
+    // The study trims and linearizes through the Python package (xtask/paper/cli.py).
+    let (python, _) = crate::wheel::install(ctx)?;
     let out = ctx.root.join(REPORT_DIR);
     let (fmu, cli, out) = (
         fmu.display().to_string(),

@@ -70,6 +70,29 @@ pub fn build(ctx: &Ctx) -> Result<PathBuf, String> {
     Ok(wheel)
 }
 
+/// Build the wheel and install it into the project venv (`cargo xtask paper` trims and
+/// linearizes through it); returns the venv's interpreter and the wheel.
+pub fn install(ctx: &Ctx) -> Result<(OsString, PathBuf), String> {
+    let wheel = build(ctx)?;
+    let python = python::ensure_venv(ctx)?.into_os_string();
+    let wheel_str = wheel.to_string_lossy().into_owned();
+    run(
+        ctx,
+        &python,
+        &[
+            "-m",
+            "pip",
+            "install",
+            "--disable-pip-version-check",
+            "-q",
+            "--force-reinstall",
+            "--no-deps",
+            &wheel_str,
+        ],
+    )?;
+    Ok((python, wheel))
+}
+
 /// `cargo xtask wheel`.
 pub fn run_wheel(ctx: &Ctx) -> Result<(), String> {
     build(ctx).map(|_| ())
@@ -92,7 +115,7 @@ print('fresh venv:', rotorcraft.__file__, t)
 
 /// The test step: build, install into a fresh venv and import there, then the pytest suite.
 pub fn test(ctx: &Ctx) -> Result<(), String> {
-    let wheel = build(ctx)?;
+    let (python, wheel) = install(ctx)?;
     let wheel_str = wheel.to_string_lossy().into_owned();
     let numpy = pinned(ctx, "numpy")?;
     let fresh = ctx.root.join("target").join("wheel-venv");
@@ -115,8 +138,6 @@ pub fn test(ctx: &Ctx) -> Result<(), String> {
     if !status.success() {
         return Err("the wheel does not import in a fresh venv".into());
     }
-    let python = python::ensure_venv(ctx)?.into_os_string();
-    pip(&python, &["--force-reinstall", "--no-deps", &wheel_str])?;
     let dir = ctx.root.join("target").join("fmu");
     let cli = ctx.root.join("target").join("release").join("rotorcraft");
     run(
