@@ -21,6 +21,7 @@
 //! - `cosim`: the closed loop of the rotorcraft, autopilot and turbulence FMUs
 //!   (`xtask/cosim/cosim.py`): `target/cosim/report.md`, the SSP and OSP system files; with
 //!   `--campaign` the Dask Monte Carlo, stored run by run (`target/cosim/campaign/store`).
+//! - `bench-python`: the cost of the Python interfaces (`bench_python.rs`).
 //! - `wheel`: the Python package `python/` (PyO3, `import rotorcraft`) built by maturin into
 //!   `target/wheels/`; `test` also installs it into a fresh venv, imports it there and runs its
 //!   pytest suite `python/tests` (`wheel.rs`).
@@ -37,6 +38,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
 mod bench_fmu;
+mod bench_python;
 mod control_fmus;
 mod cosim;
 mod fmi3_description;
@@ -84,6 +86,10 @@ commands:
   bench [ARGS...]   run the criterion benchmark benches/model.rs (ARGS go to criterion)
   bench-fmu         time a 60 s co-simulation through fmpy against the Rust API (N_V = 0, 5,
                     10, 15): real-time factors and FMI overhead per step
+  bench-python [--before FMU]
+                    real-time factors of rotorcraft.simulate, the FMU via fmpy and JSBSim's
+                    Python loop (60 s at 0.01 s), and the FMU's fmi2GetReal of every output
+                    after a step (raw ctypes; also of the FMU given with --before)
   wheel             build the Python package python/ (`import rotorcraft`) into a wheel in
                     target/wheels/ with maturin from target/venv
   help              print this text";
@@ -135,6 +141,7 @@ fn main() -> ExitCode {
         Some("valgrind") => run_steps(&ctx, &TEST_STEPS[1..4]),
         Some("paper") => paper::run_study(&ctx),
         Some("bench-fmu") => bench_fmu::run(&ctx),
+        Some("bench-python") => bench_python::run_bench(&ctx),
         Some("cosim") => cosim::run_cosim(&ctx),
         Some("wheel") => wheel::run_wheel(&ctx),
         Some("help" | "-h" | "--help") => {

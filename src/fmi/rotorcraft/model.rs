@@ -59,7 +59,8 @@ pub struct RotorcraftModel {
     pub(crate) run: Option<Run>,
     pub(crate) trim_converged: bool,
     pub(crate) trim_residual: f64,
-    /// Outputs at the current (x, u) of the run, once asked for.
+    /// Outputs at the current (x, u) of the run: computed at the end of each step, else once
+    /// asked for.
     outputs: Option<Outputs>,
     /// f at the (mode, x, u) where the outputs were last evaluated: the first RK4 stage of
     /// the next step when the step starts there ([`rk4_step_from`]; same result, one
@@ -547,7 +548,10 @@ impl FmuModel for RotorcraftModel {
                 if changed && i.wind_axis().is_some() {
                     self.apply_wind();
                 }
-                self.outputs = None;
+                // The same value again leaves the outputs as they were.
+                if changed {
+                    self.outputs = None;
+                }
             }
             Variable::Output(_) | Variable::Trim(_) | Variable::Kinematic(_) => {
                 return Err(Failure::error(format!(
@@ -671,7 +675,12 @@ impl FmuModel for RotorcraftModel {
                 .map_err(|e| Failure::error(format!("the nacelle actuator: {e}")))?;
         }
         run.x = x;
-        self.outputs = None;
+        // The outputs at the new communication point, once, here: reading every output after
+        // every step (an importer's loop) is then a copy. The evaluation is also the next
+        // step's first RK4 stage while the inputs stay as they are.
+        let ev = run.model.evaluate(&run.x, &u);
+        self.outputs = Some(run.model.outputs_from(&run.x, &u, &ev));
+        self.first_stage = Some((run.model.mode, run.x.clone(), u, ev.x_dot));
         Ok(())
     }
 
