@@ -10,7 +10,8 @@ python bench_python.py FMU_AFTER [FMU_BEFORE]
    at N_V = 0 (real blades) and 10, the FMU's default automatic RK4 sub-step.
 2. The FMU's fmi2GetReal of every Real output right after a step, raw ctypes (no fmpy
    wrapper): microseconds per call, for each FMU given (the one built from this tree, and a
-   "before" build when given).
+   "before" build when given); the same read again at the same point (the interface alone),
+   and a ctypes call that does nothing in the FMU (fmi2GetVersion), the floor of any call.
 
 Each time is the minimum over REPEATS runs (the machine is shared). Prints Markdown tables.
 """
@@ -45,7 +46,7 @@ JSB_PROPS = [
     "moments/l-total-lbsft", "moments/m-total-lbsft", "moments/n-total-lbsft",
     "velocities/h-dot-fps", "velocities/vc-kts", "atmosphere/rho-slugs_ft3",
     "aero/qbar-psf", "inertia/weight-lbs", "velocities/phidot-rad_sec",
-    "velocities/thetadot-rad_sec", "velocities/psidot-rad_sec", "aero/mach",
+    "velocities/thetadot-rad_sec", "velocities/psidot-rad_sec", "velocities/mach",
     "simulation/sim-time-sec",
 ]
 
@@ -154,9 +155,17 @@ def get_real_cost(fmu, n_v):
         clock = time.perf_counter_ns()
         get(s.component, refs, ctypes.c_size_t(n), values)
         again.append(time.perf_counter_ns() - clock)
+    # A ctypes call that does nothing in the FMU (fmi2GetVersion): the floor of any call.
+    version = s.dll.fmi2GetVersion
+    floor = []
+    for _ in range(GET_CALLS):
+        clock = time.perf_counter_ns()
+        version()
+        floor.append(time.perf_counter_ns() - clock)
     s.terminate()
     s.freeInstance()
-    return float(np.median(spent)) / 1e3, float(np.median(again)) / 1e3, n
+    return (float(np.median(spent)) / 1e3, float(np.median(again)) / 1e3,
+            float(np.median(floor)) / 1e3, n)
 
 
 def main(argv):
@@ -179,12 +188,13 @@ def main(argv):
           f"| {DURATION / wall:.1f} |", flush=True)
     print("\nfmi2GetReal of every Real output, raw ctypes, median of "
           f"{GET_CALLS} calls (us)\n")
-    print("| FMU | N_V | right after fmi2DoStep | again at the same point |")
-    print("|---|---|---|---|")
+    print("| FMU | N_V | right after fmi2DoStep | again at the same point "
+          "| fmi2GetVersion (a call doing nothing) |")
+    print("|---|---|---|---|---|")
     for name, fmu in fmus:
         for n_v in N_VS:
-            after, again, n = get_real_cost(fmu, n_v)
-            print(f"| {name} | {n_v} | {after:.2f} | {again:.2f} |", flush=True)
+            after, again, floor, n = get_real_cost(fmu, n_v)
+            print(f"| {name} | {n_v} | {after:.2f} | {again:.2f} | {floor:.2f} |", flush=True)
 
 
 if __name__ == "__main__":
