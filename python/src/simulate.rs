@@ -6,7 +6,9 @@ use crate::errors::{error, guarded, released};
 use crate::trim::Trim;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
-use rotorcraft::physics::integrator::{automatic_step, rk4_step, sub_steps, StepBasis};
+use rotorcraft::physics::integrator::{
+    automatic_step, rk4_step, rk4_step_from, sub_steps, StepBasis,
+};
 use rotorcraft::physics::output_names::Output;
 use rotorcraft::{Controls, Model};
 
@@ -48,6 +50,9 @@ struct Stepper<'a> {
     sub: (usize, f64),
     dt: f64,
     outputs: &'a [Output],
+    /// f at (x, u) of the last sample: the next step's first RK4 stage when its controls are
+    /// the same (as the FMU does it: the same result, one evaluation fewer).
+    first_stage: Option<(Controls, Vec<f64>)>,
 }
 
 impl Stepper<'_> {
@@ -56,16 +61,22 @@ impl Stepper<'_> {
         Controls::from_array(std::array::from_fn(|i| t[i] + du[i]))
     }
 
-    fn sample(&self, u: &Controls, y: &mut Vec<f64>) {
-        let out = self.model.outputs(&self.x, u);
+    fn sample(&mut self, u: &Controls, y: &mut Vec<f64>) {
+        let ev = self.model.evaluate(&self.x, u);
+        let out = self.model.outputs_from(&self.x, u, &ev);
         y.extend(self.outputs.iter().map(|&o| out.get(o)));
+        self.first_stage = Some((*u, ev.x_dot));
     }
 
     /// Step k (from t_k = k dt) with the controls `u`.
     fn step(&mut self, k: usize, u: &Controls) -> Result<(), String> {
         let (n, h) = self.sub;
+        let known = self.first_stage.take().filter(|(u0, _)| u0 == u);
         for s in 0..n {
-            self.x = rk4_step(self.model, &self.x, u, h);
+            self.x = match (s, &known) {
+                (0, Some((_, k1))) => rk4_step_from(self.model, &self.x, k1, u, h),
+                _ => rk4_step(self.model, &self.x, u, h),
+            };
             if let Some(j) = self.x.iter().position(|v| !v.is_finite()) {
                 return Err(format!(
                     "the simulation diverged at t = {:.6} s: state `{}` is not finite",
@@ -215,6 +226,7 @@ pub fn simulate(
             sub: sub_steps(dt, max_step),
             dt,
             outputs: &chosen,
+            first_stage: None,
         };
         let n_x = run.x.len();
         let mut xs = Vec::with_capacity((steps + 1) * n_x);
