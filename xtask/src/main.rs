@@ -21,6 +21,10 @@
 //! - `cosim`: the closed loop of the rotorcraft, autopilot and turbulence FMUs
 //!   (`xtask/cosim/cosim.py`): `target/cosim/report.md`, the SSP and OSP system files; with
 //!   `--campaign` the Dask Monte Carlo, stored run by run (`target/cosim/campaign/store`).
+//! - `bench-python`: the cost of the Python interfaces (`bench_python.rs`).
+//! - `wheel`: the Python package `python/` (PyO3, `import rotorcraft`) built by maturin into
+//!   `target/wheels/`; `test` also installs it into a fresh venv, imports it there and runs its
+//!   pytest suite `python/tests` (`wheel.rs`).
 //! - `bench-fmu`: a 60 s co-simulation at a 0.01 s communication step through fmpy against the
 //!   same run through the Rust API, N_V = 0, 5, 10, 15: real-time factors and FMI overhead.
 //!
@@ -37,6 +41,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
 mod bench_fmu;
+mod bench_python;
 mod control_fmus;
 mod cosim;
 mod docs;
@@ -49,6 +54,7 @@ mod packaging;
 mod paper;
 mod python;
 mod robust;
+mod wheel;
 
 const USAGE: &str = "\
 usage: cargo xtask <command>
@@ -88,6 +94,12 @@ commands:
                     10, 15): real-time factors and FMI overhead per step
   docs [--check]    write docs/fmu-variables.md (the FMU variable tables) from the model
                     descriptions; --check fails when it is stale
+  bench-python [--before FMU]
+                    real-time factors of rotorcraft.simulate, the FMU via fmpy and JSBSim's
+                    Python loop (60 s at 0.01 s), and the FMU's fmi2GetReal of every output
+                    after a step (raw ctypes; also of the FMU given with --before)
+  wheel             build the Python package python/ (`import rotorcraft`) into a wheel in
+                    target/wheels/ with maturin from target/venv
   help              print this text";
 
 /// One step of a task: a name for messages and the function that runs it.
@@ -103,6 +115,7 @@ const TEST_STEPS: &[Step] = &[
     ("FMU valgrind memcheck", robust::valgrind),
     ("independent importers", importers::ensure),
     ("FMU pytest suite", test_fmu),
+    ("Python package", wheel::test),
     ("workspace tests", test_workspace),
 ];
 
@@ -136,8 +149,10 @@ fn main() -> ExitCode {
         Some("valgrind") => run_steps(&ctx, &TEST_STEPS[1..4]),
         Some("paper") => paper::run_study(&ctx),
         Some("bench-fmu") => bench_fmu::run(&ctx),
+        Some("bench-python") => bench_python::run_bench(&ctx),
         Some("cosim") => cosim::run_cosim(&ctx),
         Some("docs") => docs::run(&ctx),
+        Some("wheel") => wheel::run_wheel(&ctx),
         Some("help" | "-h" | "--help") => {
             println!("{USAGE}");
             Ok(())
