@@ -36,6 +36,9 @@ use std::process::{Command, ExitCode, Stdio};
 mod bench_fmu;
 mod control_fmus;
 mod cosim;
+mod cross;
+mod cross_test;
+mod debian;
 mod fmi3_description;
 mod fmu;
 mod importers;
@@ -129,6 +132,7 @@ fn main() -> ExitCode {
         Some("paper") => paper::run_study(&ctx),
         Some("bench-fmu") => bench_fmu::run(&ctx),
         Some("cosim") => cosim::run_cosim(&ctx),
+        Some("cross-test") => cross_test::run(&ctx),
         Some("help" | "-h" | "--help") => {
             println!("{USAGE}");
             Ok(())

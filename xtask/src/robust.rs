@@ -33,7 +33,7 @@ pub fn unpack(ctx: &Ctx) -> Result<(), String> {
     unzip(&dir.join("Rotorcraft3.fmu"), &unpacked3_dir(ctx))
 }
 
-fn unzip(fmu: &Path, dir: &Path) -> Result<(), String> {
+pub fn unzip(fmu: &Path, dir: &Path) -> Result<(), String> {
     if dir.exists() {
         std::fs::remove_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
