@@ -15,7 +15,8 @@
  * out= are the Real outputs printed after every step.
  *
  * The run: instantiate, a refused instantiation (wrong token), the parameters, initialize (the
- * rotorcraft trims), STEPS steps of H with the doublet, printing "t y1 y2 ..." (%.17g) after each.
+ * rotorcraft trims), STEPS steps of H with the doublet, printing "k y1 y2 ..." after step k (each
+ * output as the 16 hex digits of its IEEE 754 bits, exact whatever the C runtime's printf).
  * Halfway, the FMU state is taken and serialized; at the end it is deserialized and set, and
  * the second half is run again: its outputs must be bit for bit those of the first pass. Then
  * the misuse cases (a step that does not start at the FMU's time, a NaN input, an unknown value
@@ -23,6 +24,7 @@
  * status exits 1 with a line "importer: ..." on stderr; the last line on stdout is
  * "importer: ok ...". */
 
+#include <inttypes.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdbool.h>
@@ -285,8 +287,12 @@ static void run(void *c, long first, long last, long steps, double h, double *y,
         for (i = 0; i < n_out; i++)
             if (!isfinite(y[k * n_out + i])) fail("a finite output", k, ST_OK);
         if (print) {
-            printf("%.17g", (k + 1) * h);
-            for (i = 0; i < n_out; i++) printf(" %.17g", y[k * n_out + i]);
+            printf("%ld", k + 1);
+            for (i = 0; i < n_out; i++) {
+                uint64_t bits;
+                memcpy(&bits, &y[k * n_out + i], sizeof bits);
+                printf(" %016" PRIx64, bits);
+            }
             printf("\n");
         }
     }

@@ -11,7 +11,8 @@
 //!   arithmetic is exact to the bit, and rustc emits no fused multiply-add unless asked);
 //! - win64's outputs may differ by the round-off of the C runtime's math functions (mingw-w64's
 //!   libm is not glibc's): each output's largest difference over the run, over its largest
-//!   magnitude, must stay below [`WIN64_BOUND`];
+//!   magnitude, must stay below [`win64_bound`], derived in the same run from what a libm that
+//!   rounds differently by one ulp (`tests/platforms/ulp_libm.c`) does to the linux64 outputs;
 //! - each binary exports exactly the functions of the linux64 binary of the same FMU (whose set
 //!   the conformance tests check against the standard's headers).
 
@@ -23,9 +24,18 @@ use crate::cross::Platform;
 use crate::packaging::{fmu_dir, read_description, target_dir, Description};
 use crate::{robust, Ctx};
 
-/// The largest relative difference between a win64 output and the linux64 one: see
-/// [`cross_test`]'s note on where it comes from.
-pub const WIN64_BOUND: f64 = 1e-9;
+/// How many times the effect of a 1-ulp libm difference a win64 output may differ from linux64's
+/// (see [`win64_bound`]).
+pub const WIN64_ULP_FACTOR: f64 = 100.0;
+
+/// The bound of win64's relative differences for one FMU run: [`WIN64_ULP_FACTOR`] times the
+/// largest relative difference the 1-ulp libm (`tests/platforms/ulp_libm.c`, preloaded into the
+/// linux64 run) makes in any output of the same run, plus 4 ulps of relative round-off. It is
+/// measured in the same run, so it follows the model: a model that calls no math function gets
+/// a bound of a few ulps, one whose trim amplifies round-off gets a larger one.
+pub fn win64_bound(ulp_effect: f64) -> f64 {
+    WIN64_ULP_FACTOR * ulp_effect + 4.0 * f64::EPSILON
+}
 
 /// The run of one FMU: steps, step size and the importer's options by variable name.
 struct Case {
@@ -93,7 +103,7 @@ pub fn run(ctx: &Ctx) -> Result<(), String> {
             let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
                 .map_err(|e| format!("{name}: {e}"))?;
             let description = read_description(&xml).map_err(|e| format!("{name}: {e}"))?;
-            let mut reference: Option<Run> = None;
+            let mut reference: Option<(Run, f64)> = None;
             for platform in Platform::ALL {
                 let Some(binary) = binary_of(&dir, platform, version, &description) else {
                     continue;
@@ -107,14 +117,28 @@ pub fn run(ctx: &Ctx) -> Result<(), String> {
                     }
                 };
                 let args = importer_args(case, version, platform, &dir, &binary, &description)?;
-                let run = run_importer(platform, &importer, &args, &binary, version)
+                let run = run_importer(platform, &importer, &args, &binary, version, None)
                     .map_err(|e| format!("{name} on {}: {e}", platform.name()))?;
                 eprintln!("xtask: {name} on {}: {}", platform.name(), run.last_line);
                 match &reference {
-                    None if platform == Platform::Linux64 => reference = Some(run),
+                    None if platform == Platform::Linux64 => {
+                        let shim = ulp_libm(ctx, &work)?;
+                        let other_libm =
+                            run_importer(platform, &importer, &args, &binary, version, Some(&shim))
+                                .map_err(|e| format!("{name} with a 1-ulp libm: {e}"))?;
+                        let effect = relative_differences(&run.rows, &other_libm.rows)
+                            .into_iter()
+                            .fold(0.0_f64, f64::max);
+                        eprintln!(
+                            "xtask: {name}: a libm 1 ulp off moves the outputs by {effect:.2e} \
+                             (relative); win64 bound {:.2e}",
+                            win64_bound(effect)
+                        );
+                        reference = Some((run, effect));
+                    }
                     None => return Err(format!("{name}: no linux64 binary to compare with")),
-                    Some(linux) => {
-                        compare(&name, platform, linux, &run, case.outputs)?;
+                    Some((linux, effect)) => {
+                        compare(&name, platform, linux, &run, case.outputs, *effect)?;
                     }
                 }
                 tested += 1;
@@ -215,12 +239,46 @@ fn importer_args(
     Ok(args)
 }
 
+/// `tests/platforms/ulp_libm.c` built for linux64 (once per run).
+fn ulp_libm(ctx: &Ctx, work: &Path) -> Result<PathBuf, String> {
+    let shim = work.join("ulp_libm.so");
+    if shim.exists() {
+        return Ok(shim);
+    }
+    let source = ctx.root.join("tests").join("platforms").join("ulp_libm.c");
+    let out = Command::new("gcc")
+        .args([
+            "-O2",
+            "-fno-builtin",
+            "-shared",
+            "-fPIC",
+            "-Wall",
+            "-Werror",
+            "-o",
+        ])
+        .arg(&shim)
+        .arg(&source)
+        .args(["-ldl", "-lm"])
+        .output()
+        .map_err(|e| format!("gcc could not be started: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "building {}: {}",
+            source.display(),
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(shim)
+}
+
+/// Runs the importer on `platform`; `preload`: a library preloaded into a linux64 run.
 fn run_importer(
     platform: Platform,
     importer: &Path,
     args: &[String],
     binary: &Path,
     version: u32,
+    preload: Option<&Path>,
 ) -> Result<Run, String> {
     let runner = platform.runner();
     let mut command = match runner.split_first() {
@@ -238,6 +296,9 @@ fn run_importer(
             .env("WINEPREFIX", prefix)
             .env("WINEDEBUG", "-all")
             .env("WINEDLLOVERRIDES", "mscoree,mshtml=");
+    }
+    if let Some(library) = preload {
+        command.env("LD_PRELOAD", library);
     }
     let out = command.args(args).output().map_err(|e| {
         format!(
@@ -262,8 +323,15 @@ fn run_importer(
         .lines()
         .filter(|l| !l.starts_with("importer:"))
         .map(|l| {
+            // "k bits bits ...": the step number, then each output's IEEE 754 bits in hex.
             l.split_whitespace()
-                .map(|x| x.parse::<f64>().map_err(|e| format!("{x}: {e}")))
+                .enumerate()
+                .map(|(i, x)| match i {
+                    0 => x.parse::<f64>().map_err(|e| format!("{x}: {e}")),
+                    _ => u64::from_str_radix(x, 16)
+                        .map(f64::from_bits)
+                        .map_err(|e| format!("{x}: {e}")),
+                })
                 .collect::<Result<Vec<f64>, String>>()
         })
         .collect::<Result<Vec<_>, String>>()?;
@@ -319,6 +387,7 @@ fn compare(
     linux: &Run,
     run: &Run,
     outputs: &[&str],
+    ulp_effect: f64,
 ) -> Result<(), String> {
     if run.exports != linux.exports {
         let missing: Vec<_> = linux.exports.difference(&run.exports).collect();
@@ -362,14 +431,15 @@ fn compare(
                 .enumerate()
                 .fold((0, 0.0_f64), |a, (i, d)| if d > a.1 { (i, d) } else { a });
             let label = outputs.get(column).copied().unwrap_or("?");
+            let bound = win64_bound(ulp_effect);
             eprintln!(
                 "xtask: {name} on win64: largest relative difference from linux64 {largest:.2e} \
-                 ({label}), bound {WIN64_BOUND:.0e}"
+                 ({label}), bound {bound:.2e}"
             );
-            if !(largest <= WIN64_BOUND) {
+            if !(largest <= bound) {
                 return Err(format!(
                     "{name} on win64: {label} differs from linux64's by {largest:.3e} of its \
-                     largest magnitude, more than the bound {WIN64_BOUND:.0e}"
+                     largest magnitude, more than the bound {bound:.2e}"
                 ));
             }
         }
