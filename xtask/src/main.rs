@@ -24,6 +24,9 @@
 //! - `bench-fmu`: a 60 s co-simulation at a 0.01 s communication step through fmpy against the
 //!   same run through the Rust API, N_V = 0, 5, 10, 15: real-time factors and FMI overhead.
 //!
+//! - `docs`: write the FMU variable tables `docs/fmu-variables.md` from the model
+//!   descriptions; `docs --check` fails when they are stale (so does a test).
+//!
 //! Dependencies: `zip` and `quick-xml` for the FMU, nothing else. Each step prints its command
 //! before running it; a failing step stops the run with a one-line message and a non-zero exit
 //! code.
@@ -39,6 +42,8 @@ mod cosim;
 mod cross;
 mod cross_test;
 mod debian;
+mod docs;
+mod example_fmu;
 mod fmi3_description;
 mod fmu;
 mod importers;
@@ -55,12 +60,13 @@ commands:
   test              run every test: doctests, the FMU and its pytest suite, then nextest
                     (or cargo test)
   fmu [--aircraft NAME] [--n-v K] [--out DIR]
-                    build the release libraries and write target/fmu/Rotorcraft.fmu (FMI 2.0)
-                    and target/fmu/Rotorcraft3.fmu (FMI 3.0), both Co-Simulation and Model
-                    Exchange; the Model Exchange states are those of NAME with N_V = K
+                    build every FMU binary (cargo build --release --workspace), then
+                    write target/fmu/Rotorcraft.fmu (FMI 2.0) and target/fmu/Rotorcraft3.fmu
+                    (FMI 3.0), both Co-Simulation and Model Exchange; the Model Exchange states are those of NAME with N_V = K
                     (default bo105, 10), which also become the starts of aircraft and N_V
                     (the FMU flies them when no start is set);
-                    also target/fmu/Turbulence.fmu and Autopilot.fmu (FMI 2.0 CS);
+                    also target/fmu/Turbulence.fmu and Autopilot.fmu (FMI 2.0 CS), their
+                    FMI 3.0 builds and the exporter's example MassSpringDamper.fmu;
                     with --out DIR only the two rotorcraft FMUs, into DIR
   fmu-unpack        fmu, then unpack it to target/fmu/unpacked (for tests/fmu_robustness.rs)
   importers         install the independent importers of tests/fmu/test_importers.py if
@@ -83,6 +89,8 @@ commands:
   bench [ARGS...]   run the criterion benchmark benches/model.rs (ARGS go to criterion)
   bench-fmu         time a 60 s co-simulation through fmpy against the Rust API (N_V = 0, 5,
                     10, 15): real-time factors and FMI overhead per step
+  docs [--check]    write docs/fmu-variables.md (the FMU variable tables) from the model
+                    descriptions; --check fails when it is stale
   help              print this text";
 
 /// One step of a task: a name for messages and the function that runs it.
@@ -133,6 +141,7 @@ fn main() -> ExitCode {
         Some("bench-fmu") => bench_fmu::run(&ctx),
         Some("cosim") => cosim::run_cosim(&ctx),
         Some("cross-test") => cross_test::run(&ctx),
+        Some("docs") => docs::run(&ctx),
         Some("help" | "-h" | "--help") => {
             println!("{USAGE}");
             Ok(())
