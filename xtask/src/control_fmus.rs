@@ -11,6 +11,7 @@ use std::path::PathBuf;
 use crate::packaging::{
     documentation_page, html_escape, read_description, target_dir, Archive, Description, FmiVersion,
 };
+use crate::cross::CrossBuilds;
 use crate::Ctx;
 
 /// One FMU of the closed loop: the library file stem of its binaries (its binary crates
@@ -64,16 +65,21 @@ same names and the outputs to the rotorcraft inputs of the same names.</p>
 ];
 
 /// Pack each in FMI 2.0 and FMI 3.0 (the binaries built); returns their paths.
-pub fn package(ctx: &Ctx) -> Result<Vec<PathBuf>, String> {
+pub fn package(ctx: &Ctx, cross: &CrossBuilds) -> Result<Vec<PathBuf>, String> {
     let mut out = Vec::new();
     for f in FMUS {
-        out.push(package_one(ctx, f, FmiVersion::V2)?);
-        out.push(package_one(ctx, f, FmiVersion::V3)?);
+        out.push(package_one(ctx, f, FmiVersion::V2, cross)?);
+        out.push(package_one(ctx, f, FmiVersion::V3, cross)?);
     }
     Ok(out)
 }
 
-fn package_one(ctx: &Ctx, f: &ControlFmu, version: FmiVersion) -> Result<PathBuf, String> {
+fn package_one(
+    ctx: &Ctx,
+    f: &ControlFmu,
+    version: FmiVersion,
+    cross: &CrossBuilds,
+) -> Result<PathBuf, String> {
     let library =
         target_dir(ctx)
             .join("release")
@@ -87,7 +93,10 @@ fn package_one(ctx: &Ctx, f: &ControlFmu, version: FmiVersion) -> Result<PathBuf
             .map_err(|e| format!("{} to FMI 3.0: {e}", f.description))?,
     };
     let d = read_description(&xml).map_err(|e| format!("{}: {e}", f.description))?;
-    Archive::new(&xml, f.description, &library, version)?
+    let archive = Archive::new(&xml, f.description, &library, version)?;
+    let lib = format!("{}_{}", f.library, version.prefix());
+    cross
+        .add_to(archive, &lib, &d.model_identifier, version)?
         .documentation(documentation(&d, f.about, version))
         .write(&crate::packaging::fmu_dir(ctx))
 }

@@ -26,7 +26,8 @@ use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::{debian, packaging::target_dir, run_env, Ctx};
+use crate::packaging::{target_dir, Archive, FmiVersion};
+use crate::{debian, run_env, Ctx};
 
 /// A platform an FMU binary is built for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -358,6 +359,71 @@ pub fn build(
     run_env(ctx, &toolchain.bin("cargo").into(), &arg_refs, &env_refs)
         .map_err(|e| format!("platform {}: the cross build failed: {e}", platform.name()))?;
     Ok(dir.join(target).join("release"))
+}
+
+/// The binary crates of the FMUs we publish (the exporter's example is not one of them).
+pub const FMU_CRATES: &[&str] = &[
+    "rotorcraft-fmi2",
+    "rotorcraft-fmi3",
+    "turbulence-fmi2",
+    "turbulence-fmi3",
+    "autopilot-fmi2",
+    "autopilot-fmi3",
+];
+
+/// Where the cross builds of [`FMU_CRATES`] are, per platform beyond linux64.
+#[derive(Debug, Clone, Default)]
+pub struct CrossBuilds {
+    dirs: Vec<(Platform, PathBuf)>,
+}
+
+impl CrossBuilds {
+    /// Adds to `archive` the binary of crate library `lib` (e.g. `rotorcraft_fmi2`) for every
+    /// cross-built platform that FMI `version` has a folder for, named after the model
+    /// identifier `id`.
+    pub fn add_to(
+        &self,
+        mut archive: Archive,
+        lib: &str,
+        id: &str,
+        version: FmiVersion,
+    ) -> Result<Archive, String> {
+        for (platform, dir) in &self.dirs {
+            let folder = match version {
+                FmiVersion::V2 => match platform.fmi2_folder() {
+                    Some(f) => f,
+                    None => continue,
+                },
+                FmiVersion::V3 => platform.fmi3_folder(),
+            };
+            let path = dir.join(platform.built_library(lib));
+            let data = std::fs::read(&path).map_err(|e| {
+                format!("platform {}: cannot read {}: {e}", platform.name(), path.display())
+            })?;
+            archive = archive.binary(folder, &platform.fmu_library(id), data);
+        }
+        Ok(archive)
+    }
+}
+
+/// Every FMU crate built for each of `platforms` but linux64 (which the workspace build
+/// makes): the toolchain set up, one cargo run per platform.
+pub fn build_all(ctx: &Ctx, platforms: &[Platform]) -> Result<CrossBuilds, String> {
+    let toolchain = ensure_toolchain(ctx, platforms)?;
+    let mut builds = CrossBuilds::default();
+    for &platform in platforms {
+        if platform.rust_target().is_some() {
+            let started = std::time::Instant::now();
+            let dir = build(ctx, toolchain.as_ref(), platform, FMU_CRATES, &[])?;
+            eprintln!(
+                "xtask: the {} binaries built in {:.0} s",
+                platform.name(),
+                started.elapsed().as_secs_f64()
+            );
+            builds.dirs.push((platform, dir));
+        }
+    }
+    Ok(builds)
 }
 
 #[cfg(test)]

@@ -15,6 +15,7 @@ use crate::packaging::{
     documentation_page, fmu_dir, html_escape, read_description, target_dir, Archive, Description,
     FmiVersion, MODEL_DESCRIPTION,
 };
+use crate::cross::{CrossBuilds, Platform, DEFAULT_PLATFORMS};
 use crate::{run, Ctx};
 
 /// `documentation/index.html`: what the FMU is, how to use it from fmpy, the variables.
@@ -69,11 +70,15 @@ print(np.degrees(result["q"]).min())
 ///
 /// `--out DIR` writes the two rotorcraft FMUs into DIR instead of `target/fmu` (and not the
 /// control FMUs): a non-default build beside the default one the tests use.
+///
+/// `--platforms LIST` (default [`DEFAULT_PLATFORMS`]: linux64,win64, the FMUs we publish) adds
+/// each platform's binaries to every FMU ([`crate::cross`], docs/platforms.md).
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeTarget {
     pub aircraft: String,
     pub n_v: usize,
     pub out_dir: Option<PathBuf>,
+    pub platforms: Vec<Platform>,
 }
 
 impl MeTarget {
@@ -83,6 +88,7 @@ impl MeTarget {
             aircraft: "bo105".into(),
             n_v: 10,
             out_dir: None,
+            platforms: DEFAULT_PLATFORMS.to_vec(),
         };
         let mut it = args.iter();
         while let Some(a) = it.next() {
@@ -94,6 +100,7 @@ impl MeTarget {
             match a.as_str() {
                 "--aircraft" => t.aircraft = value("--aircraft")?,
                 "--out" => t.out_dir = Some(PathBuf::from(value("--out")?)),
+                "--platforms" => t.platforms = Platform::parse_list(&value("--platforms")?)?,
                 "--n-v" => {
                     let v = value("--n-v")?;
                     t.n_v = v
@@ -102,7 +109,7 @@ impl MeTarget {
                 }
                 other => {
                     return Err(format!(
-                        "unknown argument `{other}` (cargo xtask fmu [--aircraft NAME] [--n-v K] [--out DIR])"
+                        "unknown argument `{other}` (cargo xtask fmu [--aircraft NAME] [--n-v K] [--out DIR] [--platforms LIST])"
                     ))
                 }
             }
@@ -117,24 +124,30 @@ impl MeTarget {
 
 /// Build both FMUs for the default Model Exchange target: `Rotorcraft.fmu` (FMI 2.0) and
 /// `Rotorcraft3.fmu` (FMI 3.0), and the closed-loop FMUs `Turbulence.fmu` and `Autopilot.fmu`
-/// ([`crate::control_fmus`]); returns the path of the FMI 2.0 rotorcraft one.
+/// ([`crate::control_fmus`]), with the linux64 binaries only (what the study, the closed loop
+/// and the benchmarks run here); returns the path of the FMI 2.0 rotorcraft one.
 pub fn package(ctx: &Ctx) -> Result<PathBuf, String> {
-    package_for(ctx, &MeTarget::from_args(&[])?)
+    let target = MeTarget {
+        platforms: vec![Platform::Linux64],
+        ..MeTarget::from_args(&[])?
+    };
+    package_for(ctx, &target)
 }
 
 /// Build both FMUs with the Model Exchange states of `target`.
 /// With `target.out_dir` only the two rotorcraft FMUs, into that directory.
 pub fn package_for(ctx: &Ctx, target: &MeTarget) -> Result<PathBuf, String> {
     build_binaries(ctx)?;
+    let cross = crate::cross::build_all(ctx, &target.platforms)?;
     let (xml, layout) = generated_description(ctx, target)?;
     let out_dir = match &target.out_dir {
         Some(dir) => ctx.root.join(dir),
         None => fmu_dir(ctx),
     };
-    let fmu2 = package_fmi2(ctx, &xml, &layout, &out_dir)?;
-    package_fmi3(ctx, &xml, &layout, &out_dir)?;
+    let fmu2 = package_fmi2(ctx, &xml, &layout, &out_dir, &cross)?;
+    package_fmi3(ctx, &xml, &layout, &out_dir, &cross)?;
     if target.out_dir.is_none() {
-        crate::control_fmus::package(ctx)?;
+        crate::control_fmus::package(ctx, &cross)?;
         crate::example_fmu::package(ctx)?;
     }
     Ok(fmu2)
@@ -204,6 +217,7 @@ pub fn package_fmi2(
     xml: &str,
     layout: &[u8],
     out_dir: &Path,
+    cross: &CrossBuilds,
 ) -> Result<PathBuf, String> {
     let library = target_dir(ctx)
         .join("release")
@@ -212,7 +226,7 @@ pub fn package_fmi2(
         ctx,
         xml,
         layout,
-        &library,
+        (&library, "rotorcraft_fmi2", cross),
         FmiVersion::V2,
         "FMI 2.0 Co-Simulation and Model Exchange",
         out_dir,
@@ -226,6 +240,7 @@ pub fn package_fmi3(
     xml2: &str,
     layout: &[u8],
     out_dir: &Path,
+    cross: &CrossBuilds,
 ) -> Result<PathBuf, String> {
     let library = target_dir(ctx)
         .join("release")
@@ -236,7 +251,7 @@ pub fn package_fmi3(
         ctx,
         &xml,
         layout,
-        &library,
+        (&library, "rotorcraft_fmi3", cross),
         FmiVersion::V3,
         "FMI 3.0 Co-Simulation and Model Exchange",
         out_dir,
@@ -255,7 +270,7 @@ fn pack(
     ctx: &Ctx,
     xml: &str,
     layout: &[u8],
-    library: &Path,
+    (library, lib, cross): (&Path, &str, &CrossBuilds),
     version: FmiVersion,
     interface: &str,
     out_dir: &Path,
@@ -264,7 +279,9 @@ fn pack(
     let d = read_description(xml).map_err(|e| format!("{MODEL_DESCRIPTION}: {e}"))?;
 
     let read = |p: &Path| std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()));
-    let mut archive = Archive::new(xml, MODEL_DESCRIPTION, library, version)?
+    let archive = Archive::new(xml, MODEL_DESCRIPTION, library, version)?;
+    let mut archive = cross
+        .add_to(archive, lib, &d.model_identifier, version)?
         .resource("model_exchange.json", layout.to_vec());
     let aircraft_dir = root.join("aircraft");
     let tomls = files_in(&aircraft_dir, |p| {

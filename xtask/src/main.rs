@@ -104,6 +104,7 @@ const TEST_STEPS: &[Step] = &[
     ("FMU package", build_fmu),
     ("FMU unpack", robust::unpack),
     ("FMU valgrind memcheck", robust::valgrind),
+    ("FMU binaries on their platforms", cross_test::run),
     ("independent importers", importers::ensure),
     ("FMU pytest suite", test_fmu),
     ("workspace tests", test_workspace),
@@ -247,11 +248,16 @@ const NON_DEFAULT_FMU_DIR: &str = "target/fmu/aw09_n_v0";
 
 /// The default FMUs in `target/fmu`, then the aw09 with N_V = 0 in [`NON_DEFAULT_FMU_DIR`].
 fn build_fmu(ctx: &Ctx) -> Result<(), String> {
-    fmu::package(ctx)?;
+    let every_platform = fmu::MeTarget {
+        platforms: cross::Platform::ALL.to_vec(),
+        ..fmu::MeTarget::from_args(&[])?
+    };
+    fmu::package_for(ctx, &every_platform)?;
     let non_default = fmu::MeTarget {
         aircraft: "aw09".into(),
         n_v: 0,
         out_dir: Some(NON_DEFAULT_FMU_DIR.into()),
+        platforms: vec![cross::Platform::Linux64],
     };
     fmu::package_for(ctx, &non_default).map(|_| ())
 }

@@ -379,6 +379,20 @@ impl Archive {
         })
     }
 
+    /// Add the binary of another platform, `binaries/<folder>/<file>` (e.g. `win64`,
+    /// `Model.dll`), after the binaries already in the archive. Its exported functions are the
+    /// caller's to check: [`check_exports`] reads only the build machine's own format.
+    pub fn binary(mut self, folder: &str, file: &str, data: Vec<u8>) -> Archive {
+        let at = self
+            .entries
+            .iter()
+            .rposition(|(name, _, _)| name.starts_with("binaries/"))
+            .map_or(self.entries.len(), |i| i + 1);
+        self.entries
+            .insert(at, (format!("binaries/{folder}/{file}"), data, 0o755));
+        self
+    }
+
     /// Add `resources/<path>`.
     pub fn resource(mut self, path: &str, data: Vec<u8>) -> Archive {
         self.entries
