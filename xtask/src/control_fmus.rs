@@ -8,10 +8,10 @@
 
 use std::path::PathBuf;
 
+use crate::cross::CrossBuilds;
 use crate::packaging::{
     documentation_page, html_escape, read_description, target_dir, Archive, Description, FmiVersion,
 };
-use crate::cross::CrossBuilds;
 use crate::Ctx;
 
 /// One FMU of the closed loop: the library file stem of its binaries (its binary crates
@@ -97,7 +97,11 @@ fn package_one(
     let lib = format!("{}_{}", f.library, version.prefix());
     cross
         .add_to(archive, &lib, &d.model_identifier, version)?
-        .documentation(documentation(&d, f.about, version))
+        .documentation(documentation(
+            &d,
+            &format!("{}{}", f.about, cross.platforms_html(version)),
+            version,
+        ))
         .write(&crate::packaging::fmu_dir(ctx))
 }
 

@@ -154,6 +154,27 @@ impl Platform {
         }
     }
 
+    /// The least system the platform's binaries need (the newest glibc symbol version they
+    /// import, `objdump -T`; the Windows target's minimum).
+    pub fn requirement(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "Linux x86-64 with glibc 2.35 or later",
+            Platform::Win64 => "Windows 7 or later, 64-bit (only system DLLs and msvcrt)",
+            Platform::Aarch64 => "Linux on 64-bit ARM (ARMv8-A) with glibc 2.35 or later",
+        }
+    }
+
+    /// How `cargo xtask test` runs the platform's binaries.
+    pub fn tested_with(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "natively (fmpy, the C importer, valgrind)",
+            Platform::Win64 => "under Wine 8.0 with a C importer built with mingw-w64",
+            Platform::Aarch64 => {
+                "under QEMU user mode with a C importer built with the aarch64 gcc"
+            }
+        }
+    }
+
     /// An absolute path of this machine as the platform's programs see it: Wine maps the root
     /// to drive Z:, QEMU user mode shares the file system.
     pub fn native_path(self, path: &Path) -> String {
@@ -398,11 +419,49 @@ impl CrossBuilds {
             };
             let path = dir.join(platform.built_library(lib));
             let data = std::fs::read(&path).map_err(|e| {
-                format!("platform {}: cannot read {}: {e}", platform.name(), path.display())
+                format!(
+                    "platform {}: cannot read {}: {e}",
+                    platform.name(),
+                    path.display()
+                )
             })?;
             archive = archive.binary(folder, &platform.fmu_library(id), data);
         }
         Ok(archive)
+    }
+}
+
+impl CrossBuilds {
+    /// The documentation page's paragraph on the binaries an FMI `version` archive carries:
+    /// each platform, its folder, the least OS it needs and how it was tested.
+    pub fn platforms_html(&self, version: FmiVersion) -> String {
+        let mut items = vec![(Platform::Linux64, version)];
+        items.extend(self.dirs.iter().map(|(p, _)| (*p, version)));
+        let rows: Vec<String> = items
+            .into_iter()
+            .filter_map(|(p, v)| {
+                let folder = match v {
+                    FmiVersion::V2 => p.fmi2_folder()?,
+                    FmiVersion::V3 => p.fmi3_folder(),
+                };
+                Some(format!(
+                    "<li><code>binaries/{folder}</code>: {}; tested {}</li>",
+                    p.requirement(),
+                    p.tested_with()
+                ))
+            })
+            .collect();
+        format!(
+            "<h2>Platforms</h2>\n<ul>\n{}\n</ul>\n{}",
+            rows.join("\n"),
+            match version {
+                FmiVersion::V2 => {
+                    "<p>FMI 2.0 has no folder for 64-bit ARM Linux: the aarch64 binary is in \
+                     the FMI 3.0 FMU.</p>\n"
+                }
+                FmiVersion::V3 => "",
+            }
+        )
     }
 }
 

@@ -436,7 +436,7 @@ fn compare(
                 "xtask: {name} on win64: largest relative difference from linux64 {largest:.2e} \
                  ({label}), bound {bound:.2e}"
             );
-            if !(largest <= bound) {
+            if largest.is_nan() || largest > bound {
                 return Err(format!(
                     "{name} on win64: {label} differs from linux64's by {largest:.3e} of its \
                      largest magnitude, more than the bound {bound:.2e}"

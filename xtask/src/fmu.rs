@@ -11,15 +11,21 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use crate::cross::{CrossBuilds, Platform, DEFAULT_PLATFORMS};
 use crate::packaging::{
     documentation_page, fmu_dir, html_escape, read_description, target_dir, Archive, Description,
     FmiVersion, MODEL_DESCRIPTION,
 };
-use crate::cross::{CrossBuilds, Platform, DEFAULT_PLATFORMS};
 use crate::{run, Ctx};
 
 /// `documentation/index.html`: what the FMU is, how to use it from fmpy, the variables.
-pub fn documentation(d: &Description, aircraft: &[String], interface: &str) -> String {
+/// `platforms`: the paragraph on the archive's binaries ([`CrossBuilds::platforms_html`]).
+pub fn documentation(
+    d: &Description,
+    aircraft: &[String],
+    interface: &str,
+    platforms: &str,
+) -> String {
     let aircraft: Vec<String> = aircraft
         .iter()
         .map(|a| format!("<code>{}</code>", html_escape(a)))
@@ -61,7 +67,7 @@ print(np.degrees(result["q"]).min())
         aircraft = aircraft.join(", "),
         interface = html_escape(interface),
     );
-    documentation_page(d, &intro)
+    documentation_page(d, &format!("{intro}{platforms}"))
 }
 
 /// The aircraft and N_V whose continuous states the Model Exchange interface declares:
@@ -301,7 +307,12 @@ fn pack(
         archive = archive.resource(&format!("aircraft/tables/{file}"), read(p)?);
     }
     archive
-        .documentation(documentation(&d, &names, interface))
+        .documentation(documentation(
+            &d,
+            &names,
+            interface,
+            &cross.platforms_html(version),
+        ))
         .write(out_dir)
 }
 
@@ -357,7 +368,9 @@ mod tests {
             &d,
             &["aw09".into(), "bo105".into()],
             "FMI 2.0 Co-Simulation",
+            "<p>platforms</p>",
         );
+        assert!(html.contains("<p>platforms</p>"));
         for v in &d.variables {
             assert!(
                 html.contains(&format!("<code>{}</code>", v.name)),
