@@ -107,13 +107,6 @@ fn has_library(library: &str) -> bool {
         .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains(library))
 }
 
-fn is_root() -> bool {
-    Command::new("id")
-        .arg("-u")
-        .output()
-        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
-}
-
 fn ensure_tbb(ctx: &Ctx) -> Result<(), String> {
     ensure_debian_library(ctx, TBB_LIBRARY, &[TBB_PACKAGE], "ecospy's ecos library")
 }
@@ -133,7 +126,7 @@ fn ensure_debian_library(
     let list = packages.join(" ");
     let missing =
         format!("{user} needs {library}: install Debian's {list} (apt-get install {list})");
-    if !is_root() || Command::new("apt-get").arg("--version").output().is_err() {
+    if !crate::debian::is_root() || !crate::debian::succeeds("apt-get", &["--version"]) {
         return Err(missing);
     }
     let apt = OsString::from("apt-get");

@@ -9,10 +9,9 @@
 //!   skipped.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::time::Instant;
 
-use crate::{packaging, run, Ctx};
+use crate::{debian, packaging, run, Ctx};
 
 /// The unpacked FMU.
 pub fn unpacked_dir(ctx: &Ctx) -> PathBuf {
@@ -47,26 +46,12 @@ pub fn unzip(fmu: &Path, dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
-fn succeeds(program: &str, args: &[&str]) -> bool {
-    Command::new(program)
-        .args(args)
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
-
-fn is_root() -> bool {
-    Command::new("id")
-        .arg("-u")
-        .output()
-        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
-}
-
 /// `Ok(true)` if valgrind is there (installed now if need be), `Ok(false)` to skip.
 fn ensure_valgrind(ctx: &Ctx) -> Result<bool, String> {
-    if succeeds("valgrind", &["--version"]) {
+    if debian::succeeds("valgrind", &["--version"]) {
         return Ok(true);
     }
-    if !is_root() || !succeeds("apt-get", &["--version"]) {
+    if !debian::is_root() || !debian::succeeds("apt-get", &["--version"]) {
         eprintln!(
             "xtask: SKIPPED the valgrind memory check: valgrind is not installed and this is \
              not a root shell with apt-get (install it: `apt-get install -y valgrind`)"
