@@ -44,6 +44,9 @@ mod bench_fmu;
 mod bench_python;
 mod control_fmus;
 mod cosim;
+mod cross;
+mod cross_test;
+mod debian;
 mod docs;
 mod example_fmu;
 mod fmi3_description;
@@ -113,6 +116,7 @@ const TEST_STEPS: &[Step] = &[
     ("FMU package", build_fmu),
     ("FMU unpack", robust::unpack),
     ("FMU valgrind memcheck", robust::valgrind),
+    ("FMU binaries on their platforms", cross_test::run),
     ("independent importers", importers::ensure),
     ("FMU pytest suite", test_fmu),
     ("Python package", wheel::test),
@@ -151,6 +155,7 @@ fn main() -> ExitCode {
         Some("bench-fmu") => bench_fmu::run(&ctx),
         Some("bench-python") => bench_python::run_bench(&ctx),
         Some("cosim") => cosim::run_cosim(&ctx),
+        Some("cross-test") => cross_test::run(&ctx),
         Some("docs") => docs::run(&ctx),
         Some("wheel") => wheel::run_wheel(&ctx),
         Some("help" | "-h" | "--help") => {
@@ -258,11 +263,16 @@ const NON_DEFAULT_FMU_DIR: &str = "target/fmu/aw09_n_v0";
 
 /// The default FMUs in `target/fmu`, then the aw09 with N_V = 0 in [`NON_DEFAULT_FMU_DIR`].
 fn build_fmu(ctx: &Ctx) -> Result<(), String> {
-    fmu::package(ctx)?;
+    let every_platform = fmu::MeTarget {
+        platforms: cross::Platform::ALL.to_vec(),
+        ..fmu::MeTarget::from_args(&[])?
+    };
+    fmu::package_for(ctx, &every_platform)?;
     let non_default = fmu::MeTarget {
         aircraft: "aw09".into(),
         n_v: 0,
         out_dir: Some(NON_DEFAULT_FMU_DIR.into()),
+        platforms: vec![cross::Platform::Linux64],
     };
     fmu::package_for(ctx, &non_default).map(|_| ())
 }
