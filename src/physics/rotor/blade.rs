@@ -161,6 +161,57 @@ pub fn blade_loads_at(
     hub: &HubMotion,
     inflow: &Inflow,
     pitch: &Pitch,
+    trig: (f64, f64),
+    beta: f64,
+    beta_dot: f64,
+) -> BladeLoads {
+    blade_loads_impl(p, hub, inflow, None, pitch, trig, beta, beta_dot)
+}
+
+/// A wake's induced inflow along one blade and the radial moments of the blade's lift it
+/// needs back (the Peters-He wake, [`super::peters_he`]).
+pub struct WakeBlade<'a> {
+    /// Induced inflow along the blade as a polynomial in x = r/R, fraction of Omega R,
+    /// positive down through the disc: lambda_i(x) = sum_p coefficients[p] x^p.
+    pub coefficients: &'a [f64],
+    /// Written: moments[p] = sum over the elements of dL x^p, N, with dL the element's
+    /// aerodynamic force along the shaft (up, the thrust direction); as many as `coefficients`.
+    pub moments: &'a mut [f64],
+}
+
+/// [`blade_loads_at`] with the induced inflow of a wake, element by element, instead of the
+/// uniform-plus-first-harmonic [`Inflow`]: every element sees lambda_i(r/R) of `wake`, and
+/// `wake.moments` receives the radial moments of the blade's lift (the wake's forcing).
+#[allow(clippy::too_many_arguments)]
+pub fn blade_loads_wake(
+    p: &BladeProperties,
+    hub: &HubMotion,
+    wake: WakeBlade,
+    pitch: &Pitch,
+    trig: (f64, f64),
+    beta: f64,
+    beta_dot: f64,
+) -> BladeLoads {
+    blade_loads_impl(
+        p,
+        hub,
+        &Inflow::default(),
+        Some(wake),
+        pitch,
+        trig,
+        beta,
+        beta_dot,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn blade_loads_impl(
+    p: &BladeProperties,
+    hub: &HubMotion,
+    inflow: &Inflow,
+    wake: Option<WakeBlade>,
+    pitch: &Pitch,
     (sp, cp): (f64, f64),
     beta: f64,
     beta_dot: f64,
@@ -232,12 +283,23 @@ pub fn blade_loads_at(
             drag: p.drag,
         };
         // [F_n, F_t, sum s dF_n, sum s dF_t], and the pitching moment M_p of a section model.
-        let ([f_n, f_t, m_n, m_t], m_p) = match &p.sections {
-            None => (
+        let ([f_n, f_t, m_n, m_t], m_p) = match (wake, &p.sections) {
+            (Some(wake), sections) => {
+                let env = sections.as_ref().map(|aero| SectionInputs {
+                    aero,
+                    inv_speed_of_sound: 1.0 / hub.speed_of_sound,
+                    inv_radius: 1.0 / p.radius,
+                });
+                let [f_n, f_t, m_n, m_t, m_p] =
+                    element_sums_wake(p, &c, env.as_ref(), wake, 0.5 * hub.density)
+                        .map(|v| 0.5 * hub.density * v);
+                ([f_n, f_t, m_n, m_t], env.map(|_| m_p))
+            }
+            (None, None) => (
                 element_sums(&p.stations, &c).map(|v| 0.5 * hub.density * v),
                 None,
             ),
-            Some(sections) => {
+            (None, Some(sections)) => {
                 let env = SectionInputs {
                     aero: sections,
                     inv_speed_of_sound: 1.0 / hub.speed_of_sound,
@@ -442,6 +504,61 @@ fn sums_of(
         sums[2] += s * dn;
         sums[3] += s * dt;
         sums[4] += dm;
+    }
+    sums
+}
+
+/// The element sums of [`element_sums_sections`] ([F_n, F_t, sum s dF_n, sum s dF_t, M_p] /
+/// (rho/2); M_p = 0 without a section model) with every element's inflow from `wake`, and
+/// the lift moments written into `wake.moments` (times `half_rho`, so in N). The plain polar
+/// goes through [`element`], a section model through [`element_sections`]: the same element
+/// physics as the uniform-inflow paths.
+fn element_sums_wake(
+    p: &BladeProperties,
+    c: &ElementInputs,
+    env: Option<&SectionInputs>,
+    wake: WakeBlade,
+    half_rho: f64,
+) -> [f64; 5] {
+    let coefficients = wake.coefficients;
+    let moments = wake.moments;
+    moments.fill(0.0);
+    let omega_r = p.omega * p.radius;
+    let inv_radius = 1.0 / p.radius;
+    // The disc-normal (up) component of n dF_n + t dF_t: t has no z component, n_z = -cos beta.
+    let up = -c.n_z * half_rho;
+    let mut sums = [0.0; 5];
+    for st in &p.stations {
+        let x = st.r * inv_radius;
+        let lambda_i = coefficients.iter().rev().fold(0.0, |acc, &a| acc * x + a);
+        let ce = ElementInputs {
+            vi0: omega_r * lambda_i,
+            vi1: 0.0,
+            ..*c
+        };
+        let [s, dn, dt, dm] = match env {
+            None => {
+                let (s, dn, dt) = element(st, &ce);
+                [s, dn, dt, 0.0]
+            }
+            Some(env) => match &env.aero.section {
+                Section::Table(t) => element_sections(st, &ce, env, |a, m| t.coefficients(a, m)),
+                Section::Analytic(a) => {
+                    element_sections(st, &ce, env, |al, m| a.coefficients(al, m))
+                }
+            },
+        };
+        sums[0] += dn;
+        sums[1] += dt;
+        sums[2] += s * dn;
+        sums[3] += s * dt;
+        sums[4] += dm;
+        let lift = up * dn;
+        let mut xp = 1.0;
+        for m in moments.iter_mut() {
+            *m += lift * xp;
+            xp *= x;
+        }
     }
     sums
 }

@@ -10,6 +10,7 @@ pub mod blade;
 pub mod flap_map;
 pub mod inflow;
 pub mod mbc;
+pub mod peters_he;
 
 use crate::physics::airfoil::{AnalyticPolar, Section};
 use crate::physics::atmosphere::Air;

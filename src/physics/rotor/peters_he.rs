@@ -1,0 +1,541 @@
+//! The Peters-He finite-state dynamic wake: D. A. Peters and C. J. He, "Finite state induced
+//! flow models, part II: three-dimensional rotor disk", J. Aircraft 32(2), 1995, pp. 323-333,
+//! and C. J. He, "Development and application of a generalized dynamic wake theory for lifting
+//! rotors", PhD thesis, Georgia Institute of Technology, 1989.
+//!
+//! Induced inflow, positive down through the disc, as a fraction of Omega R, at the disc point
+//! (x = r/R, psi) with psi = 0 downstream in wind axes and growing in the sense of rotation:
+//!
+//!   lambda_i(x, psi) = sum_m sum_n phi_n^m(x) (alpha_n^m cos m psi + beta_n^m sin m psi),
+//!
+//! m = 0..M (harmonics), n = m + 1, m + 3, ... <= Q + 1 (Q the highest power of x), with the
+//! radial shape functions (the normalized Legendre functions P_n^m(nu) / nu, nu = sqrt(1 - x^2))
+//!
+//!   phi_n^m(x) = sqrt((2n + 1) H_n^m) sum_{q = m, m+2, ..., n-1} x^q (-1)^((q-m)/2)
+//!                (n + q)!! / ((q - m)!! (q + m)!! (n - q - 1)!!),
+//!   H_n^m = (n + m - 1)!! (n - m - 1)!! / ((n + m)!! (n - m)!!).
+//!
+//! The states obey, in wind axes and the nondimensional time Omega t (a star: d/d(Omega t)),
+//!
+//!   K_n^m alpha* + [V][L^c]^-1 alpha = tau^c / 2,   K_n^m beta* + [V][L^s]^-1 beta = tau^s / 2,
+//!
+//! with the apparent masses K_n^m = (2/pi) H_n^m, the mass-flow matrix [V] = diag(V_T for the
+//! axisymmetric (m = 0) states, V for all others; see below), V_T = sqrt(mu^2 + lambda^2), V = (mu^2 + lambda (lambda +
+//! lambda_m)) / V_T, lambda_m = sqrt(3) alpha_1^0 the (0, 1) state's (uniform) inflow and lambda
+//! = lambda_m + mu_z the total through-flow, and the skewed-wake matrices, X = tan(chi/2):
+//!
+//!   L^c (row (r, j), column (m, n)) = X^m Gamma                          for r = 0,
+//!                                   = [X^|m-r| + (-1)^l X^(m+r)] Gamma   for r >= 1,
+//!   L^s                             = [X^|m-r| - (-1)^l X^(m+r)] Gamma,  l = min(r, m),
+//!
+//!   Gamma_jn^rm = (-1)^((n+j-2r)/2) 2 sqrt((2n+1)(2j+1))
+//!                 / (sqrt(H_n^m H_j^r) (n+j)(n+j+2)((n-j)^2 - 1))       for r + m even,
+//!               = sgn(r - m) pi / (2 sqrt(H_n^m H_j^r) sqrt((2n+1)(2j+1))) for r + m odd,
+//!                 |n - j| = 1, and 0 otherwise.
+//!
+//! The forcing is the blades' lift L_q (per unit span, N/m, along the shaft, up) at their
+//! azimuths psi_q, projected on the shape functions:
+//!
+//!   tau_n^0c = 1/(2 pi) sum_q int_0^1 L_q phi_n^0 dx / (rho Omega^2 R^3),
+//!   tau_n^mc = 1/pi sum_q int_0^1 L_q phi_n^m cos(m psi_q) dx / (rho Omega^2 R^3)   (sin for s).
+//!
+//! Checks of these constants (tests below): at zero skew L is the Galerkin matrix of the
+//! linear axial actuator disc, whose local inflow is the local pressure over 2 rho V, i.e.
+//! L_jn = int_0^1 (1 - x^2) phi_n phi_j x dx (computed here by quadrature, independent of the
+//! closed form); the shape functions are orthonormal against P_j^m; the (0, 1) apparent mass
+//! in the (lambda0, C_T) form is 8/(3 pi), Pitt-Peters' value.
+//!
+//! What the (0, 1) state alone gives in hover: L_11 = 3/4 in alpha, so in the (lambda0, C_T)
+//! form (8/(3 pi)) lambda0* + (16/9) V_T lambda0 = C_T: the steady inflow is 9/8 of momentum
+//! theory's C_T / (2 V_T). It represents the thrust by the elliptic pressure P_1^0, whose
+//! Galerkin-weighted inflow exceeds the disc mean; more axisymmetric states bring the mean
+//! inflow to momentum theory (docs/inflow.md, test below). Pitt-Peters instead uses L_11 = 1/2.
+//!
+//! One deliberate departure from the published [V], which gives V_T to the (0, 1) state only:
+//! here every axisymmetric state (m = 0) has V_T. The (0, n > 1) states carry the part of a
+//! steady axisymmetric loading that the elliptic (0, 1) pressure misses; with V (= 2 V_T in
+//! hover) they get half the gain of the (0, 1) state and a uniformly loaded hovering disc does
+//! not converge to momentum theory (mean-inflow errors 6.1, 0.2, 1.5, 2.1, 2.4 % for Q = 0..8
+//! by 2, against 6.1, 4.2, 2.5, 1.6, 1.2 % with V_T; the linear actuator disc is exact momentum
+//! theory). The (0, 1) state's V_T(lambda_m) makes the linearized mass flow 2 V_T for
+//! perturbations of the steady shape, as in Pitt-Peters.
+//!
+//! The model works in hub axes like [`super::inflow`]: the states of harmonic m are rotated by
+//! m times the wind azimuth into wind axes for the equations and back.
+
+use std::f64::consts::PI;
+
+/// Largest number of azimuthal harmonics M.
+pub const MAX_HARMONICS: usize = 8;
+/// Largest highest radial power Q.
+pub const MAX_POWER: usize = 9;
+/// Largest number of states in one set (cosine or sine): M = 8, Q = 9 has 29 cosine states.
+pub const MAX_SET: usize = 32;
+/// Largest number of wake states.
+pub const MAX_STATES: usize = 2 * MAX_SET;
+
+/// The double factorial n!! for n >= -1 ((-1)!! = 0!! = 1).
+fn double_factorial(n: i64) -> f64 {
+    let mut out = 1.0;
+    let mut k = n;
+    while k > 1 {
+        out *= k as f64;
+        k -= 2;
+    }
+    out
+}
+
+/// H_n^m = (n+m-1)!! (n-m-1)!! / ((n+m)!! (n-m)!!).
+pub fn h_factor(m: usize, n: usize) -> f64 {
+    let (m, n) = (m as i64, n as i64);
+    double_factorial(n + m - 1) * double_factorial(n - m - 1)
+        / (double_factorial(n + m) * double_factorial(n - m))
+}
+
+/// The coefficients of phi_n^m(x) = sum_p c[p] x^p (nonzero for p = m, m+2, ..., n-1).
+pub fn shape_coefficients(m: usize, n: usize) -> [f64; MAX_POWER + 1] {
+    let mut c = [0.0; MAX_POWER + 1];
+    let norm = ((2 * n + 1) as f64 * h_factor(m, n)).sqrt();
+    let (mi, ni) = (m as i64, n as i64);
+    let mut q = mi;
+    while q < ni {
+        let sign = if ((q - mi) / 2) % 2 == 0 { 1.0 } else { -1.0 };
+        c[q as usize] = norm * sign * double_factorial(ni + q)
+            / (double_factorial(q - mi) * double_factorial(q + mi) * double_factorial(ni - q - 1));
+        q += 2;
+    }
+    c
+}
+
+/// Gamma_jn^rm of Peters and He (row state (r, j), column state (m, n)).
+pub fn gamma(r: usize, j: usize, m: usize, n: usize) -> f64 {
+    let hh = (h_factor(m, n) * h_factor(r, j)).sqrt();
+    let (nf, jf) = (n as f64, j as f64);
+    if (r + m) % 2 == 0 {
+        let e = (n + j) as i64 / 2 - r as i64;
+        let sign = if e.rem_euclid(2) == 0 { 1.0 } else { -1.0 };
+        sign * 2.0 * ((2.0 * nf + 1.0) * (2.0 * jf + 1.0)).sqrt()
+            / (hh * (nf + jf) * (nf + jf + 2.0) * ((nf - jf).powi(2) - 1.0))
+    } else if n.abs_diff(j) == 1 {
+        let sign = if r > m { 1.0 } else { -1.0 };
+        sign * PI / (2.0 * hh * ((2.0 * nf + 1.0) * (2.0 * jf + 1.0)).sqrt())
+    } else {
+        0.0
+    }
+}
+
+/// One entry of an L matrix: Gamma (X^p1 + s X^p2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct LEntry {
+    gamma: f64,
+    p1: usize,
+    p2: usize,
+    s: f64,
+}
+
+/// A Peters-He wake of M harmonics and highest power Q, ready for evaluation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PetersHe {
+    /// M.
+    pub harmonics: usize,
+    /// Q.
+    pub highest_power: usize,
+    /// (m, n) of every state: the cosine states (m = 0..M) first, then the sine states.
+    pub states: Vec<(usize, usize)>,
+    /// Number of cosine states.
+    pub cosine: usize,
+    /// phi coefficients per state.
+    shapes: Vec<[f64; MAX_POWER + 1]>,
+    /// Apparent masses K_n^m per state.
+    pub mass: Vec<f64>,
+    l_cos: Vec<LEntry>,
+    l_sin: Vec<LEntry>,
+}
+
+/// The states of M harmonics and highest power Q: cosine (m = 0..M) then sine (m = 1..M),
+/// n = m+1, m+3, ... <= Q+1.
+pub fn state_list(harmonics: usize, highest_power: usize) -> (Vec<(usize, usize)>, usize) {
+    let mut states = Vec::new();
+    for m in 0..=harmonics {
+        let mut n = m + 1;
+        while n <= highest_power + 1 {
+            states.push((m, n));
+            n += 2;
+        }
+    }
+    let cosine = states.len();
+    for m in 1..=harmonics {
+        let mut n = m + 1;
+        while n <= highest_power + 1 {
+            states.push((m, n));
+            n += 2;
+        }
+    }
+    (states, cosine)
+}
+
+/// The default wake for N blades: M = N harmonics (the N/rev forcing of the real blades),
+/// Q = N highest power (one radial shape function or more for every harmonic).
+pub fn default_for_blades(blades: usize) -> (usize, usize) {
+    let m = blades.min(MAX_HARMONICS);
+    (m, m.min(MAX_POWER))
+}
+
+impl PetersHe {
+    /// The wake with M harmonics and highest power Q for a rotor of `blades` blades and
+    /// `stations` lifting radial stations; a one-line error naming the value and the limit.
+    pub fn new(
+        harmonics: usize,
+        highest_power: usize,
+        blades: usize,
+        stations: usize,
+    ) -> Result<PetersHe, String> {
+        if harmonics > MAX_HARMONICS || harmonics > 2 * blades {
+            return Err(format!(
+                "inflow.harmonics = {harmonics} is beyond what {blades} blades resolve: at most \
+                 {} (2 N, and at most {MAX_HARMONICS})",
+                (2 * blades).min(MAX_HARMONICS)
+            ));
+        }
+        if highest_power > MAX_POWER || highest_power < harmonics {
+            return Err(format!(
+                "inflow.highest_power = {highest_power} must be in {harmonics}..={MAX_POWER} (at \
+                 least inflow.harmonics, so every harmonic has a radial shape)"
+            ));
+        }
+        if highest_power + 1 > stations {
+            return Err(format!(
+                "inflow.highest_power = {highest_power} needs more than {stations} radial \
+                 stations: at most {}",
+                stations.saturating_sub(1)
+            ));
+        }
+        let (states, cosine) = state_list(harmonics, highest_power);
+        let shapes = states
+            .iter()
+            .map(|&(m, n)| shape_coefficients(m, n))
+            .collect();
+        let mass = states
+            .iter()
+            .map(|&(m, n)| 2.0 / PI * h_factor(m, n))
+            .collect();
+        let entries = |set: &[(usize, usize)], sine: bool| -> Vec<LEntry> {
+            let mut out = Vec::new();
+            for &(r, j) in set {
+                for &(m, n) in set {
+                    let g = gamma(r, j, m, n);
+                    let sign_l = if r.min(m) % 2 == 0 { 1.0 } else { -1.0 };
+                    let e = if r == 0 {
+                        LEntry {
+                            gamma: g,
+                            p1: m,
+                            p2: 0,
+                            s: 0.0,
+                        }
+                    } else {
+                        LEntry {
+                            gamma: g,
+                            p1: m.abs_diff(r),
+                            p2: m + r,
+                            s: if sine { -sign_l } else { sign_l },
+                        }
+                    };
+                    out.push(e);
+                }
+            }
+            out
+        };
+        let l_cos = entries(&states[..cosine], false);
+        let l_sin = entries(&states[cosine..], true);
+        Ok(PetersHe {
+            harmonics,
+            highest_power,
+            states,
+            cosine,
+            shapes,
+            mass,
+            l_cos,
+            l_sin,
+        })
+    }
+
+    /// Number of states.
+    pub fn len(&self) -> usize {
+        self.states.len()
+    }
+
+    /// Always false (the (0, 1) state is always there).
+    pub fn is_empty(&self) -> bool {
+        self.states.is_empty()
+    }
+
+    /// State names: `alpha_n^m` as `a{m}_{n}` (cosine) and `b{m}_{n}` (sine).
+    pub fn state_names(&self) -> Vec<String> {
+        self.states
+            .iter()
+            .enumerate()
+            .map(|(i, &(m, n))| {
+                if i < self.cosine {
+                    format!("a{m}_{n}")
+                } else {
+                    format!("b{m}_{n}")
+                }
+            })
+            .collect()
+    }
+
+    /// phi of state `i` at x.
+    pub fn shape(&self, i: usize, x: f64) -> f64 {
+        self.shapes[i].iter().rev().fold(0.0, |acc, &c| acc * x + c)
+    }
+
+    /// The L matrices at X = tan(chi/2): (cosine, sine), row-major, each set's size squared.
+    pub fn l_matrices(&self, x: f64) -> (Vec<f64>, Vec<f64>) {
+        let mut xp = [0.0; 2 * MAX_HARMONICS + 1];
+        fill_powers(&mut xp, x);
+        let eval = |v: &[LEntry]| -> Vec<f64> { v.iter().map(|e| l_value(e, &xp)).collect() };
+        (eval(&self.l_cos), eval(&self.l_sin))
+    }
+
+    /// Coefficients of the induced inflow along a blade at azimuth (sin psi, cos psi), hub
+    /// axes, as a polynomial in x (written into `out`, length Q + 1): sum_p out[p] x^p =
+    /// lambda_i(x, psi). `axisymmetric_factor` multiplies the m = 0 states (the induced-power
+    /// factor kappa).
+    pub fn blade_polynomial(
+        &self,
+        states: &[f64],
+        (sp, cp): (f64, f64),
+        axisymmetric_factor: f64,
+        out: &mut [f64],
+    ) {
+        out.fill(0.0);
+        let trig = harmonics_of(self.harmonics, sp, cp);
+        for (i, (&(m, _), shape)) in self.states.iter().zip(&self.shapes).enumerate() {
+            let w = if i < self.cosine {
+                if m == 0 {
+                    axisymmetric_factor
+                } else {
+                    trig[m].1
+                }
+            } else {
+                trig[m].0
+            } * states[i];
+            for (o, &c) in out.iter_mut().zip(shape.iter()) {
+                *o += w * c;
+            }
+        }
+    }
+
+    /// Add one blade's forcing to `tau` (hub axes): `moments[p]` = sum of dL x^p over the
+    /// blade's elements (N), at azimuth (sin psi, cos psi), with `scale` = N/N_V / (rho Omega^2
+    /// R^4) (1 / (rho Omega^2 R^4) for real blades).
+    pub fn add_forcing(&self, moments: &[f64], (sp, cp): (f64, f64), scale: f64, tau: &mut [f64]) {
+        let trig = harmonics_of(self.harmonics, sp, cp);
+        for (i, (&(m, _), shape)) in self.states.iter().zip(&self.shapes).enumerate() {
+            let projection: f64 = shape.iter().zip(moments).map(|(c, mo)| c * mo).sum();
+            let w = if i < self.cosine {
+                if m == 0 {
+                    0.5 / PI
+                } else {
+                    trig[m].1 / PI
+                }
+            } else {
+                trig[m].0 / PI
+            };
+            tau[i] += w * projection * scale;
+        }
+    }
+
+    /// The (0, 1) state's uniform inflow lambda_m = sqrt(3) alpha_1^0.
+    pub fn uniform_inflow(&self, states: &[f64]) -> f64 {
+        3f64.sqrt() * states[0]
+    }
+
+    /// The disc-mean induced inflow, 2 int_0^1 lambda_i x dx (m = 0 states).
+    pub fn mean_inflow(&self, states: &[f64]) -> f64 {
+        let mut out = 0.0;
+        for (i, &(m, _)) in self.states[..self.cosine].iter().enumerate() {
+            if m == 0 {
+                let integral: f64 = self.shapes[i]
+                    .iter()
+                    .enumerate()
+                    .map(|(p, c)| c / (p as f64 + 2.0))
+                    .sum();
+                out += 2.0 * integral * states[i];
+            }
+        }
+        out
+    }
+
+    /// The disc's first-harmonic inflow as Pitt-Peters' (lambda0, lambda1s, lambda1c): the
+    /// mean, and the least-squares linear gradients lambda1c = 4 int_0^1 lambda_1c(x) x^2 dx.
+    pub fn equivalent_three_state(&self, states: &[f64]) -> [f64; 3] {
+        let mut out = [self.mean_inflow(states), 0.0, 0.0];
+        for (i, &(m, _)) in self.states.iter().enumerate() {
+            if m == 1 {
+                let integral: f64 = self.shapes[i]
+                    .iter()
+                    .enumerate()
+                    .map(|(p, c)| c / (p as f64 + 3.0))
+                    .sum();
+                let k = if i < self.cosine { 2 } else { 1 };
+                out[k] += 4.0 * integral * states[i];
+            }
+        }
+        out
+    }
+
+    /// The initial states for a uniform inflow `lambda0` (the (0, 1) state only).
+    pub fn uniform_states(&self, lambda0: f64, out: &mut [f64]) {
+        out.fill(0.0);
+        out[0] = lambda0 / 3f64.sqrt();
+    }
+
+    /// Time derivatives of the states (hub axes), 1/s: `mu_x`, `mu_y` the in-plane hub
+    /// velocity relative to the air / (Omega R), `mu_z` the through-flow (positive down through
+    /// the disc), `tau` the forcing (hub axes), written into `rates`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn rates(
+        &self,
+        states: &[f64],
+        mu_x: f64,
+        mu_y: f64,
+        mu_z: f64,
+        tau: &[f64],
+        omega: f64,
+        rates: &mut [f64],
+    ) {
+        let s_count = self.states.len();
+        let mu = (mu_x * mu_x + mu_y * mu_y).sqrt();
+        let (a_sin, a_cos) = if mu > 0.0 {
+            (mu_y / mu, mu_x / mu)
+        } else {
+            (0.0, 1.0)
+        };
+        let lam_m = self.uniform_inflow(states);
+        let lam = lam_m + mu_z;
+        let v_t = (mu * mu + lam * lam).sqrt();
+        let v = if v_t > 0.0 {
+            (mu * mu + lam * (lam + lam_m)) / v_t
+        } else {
+            0.0
+        };
+        // X = tan(chi/2) = mu / (|lambda| + V_T), as in [`super::inflow`].
+        let x = if v_t > 0.0 {
+            mu / (lam.abs() + v_t)
+        } else {
+            0.0
+        };
+        let mut xp = [0.0; 2 * MAX_HARMONICS + 1];
+        fill_powers(&mut xp, x);
+        // Wind-axis states and forcing: harmonic m turned by m a.
+        let rot = harmonics_of(self.harmonics, a_sin, a_cos);
+        let mut aw = [0.0; MAX_STATES];
+        let mut tw = [0.0; MAX_STATES];
+        self.rotate(states, &rot, 1.0, &mut aw[..s_count]);
+        self.rotate(tau, &rot, 1.0, &mut tw[..s_count]);
+        let mut yw = [0.0; MAX_STATES];
+        let c = self.cosine;
+        solve_l(&self.l_cos, &xp, &aw[..c], &mut yw[..c]);
+        solve_l(&self.l_sin, &xp, &aw[c..s_count], &mut yw[c..s_count]);
+        let mut dw = [0.0; MAX_STATES];
+        for i in 0..s_count {
+            let vel = if i < self.cosine && self.states[i].0 == 0 {
+                v_t
+            } else {
+                v
+            };
+            dw[i] = omega * (0.5 * tw[i] - vel * yw[i]) / self.mass[i];
+        }
+        self.rotate(&dw[..s_count], &rot, -1.0, rates);
+    }
+
+    /// Turn every harmonic pair (cos, sin of harmonic m) by sign m a: (c + i s) e^{i sign m a}.
+    fn rotate(&self, input: &[f64], rot: &[(f64, f64)], sign: f64, out: &mut [f64]) {
+        out.copy_from_slice(input);
+        let c = self.cosine;
+        // The sine states follow the cosine states of the same (m, n) in the same order.
+        let mut k = c;
+        for i in 0..c {
+            let (m, _) = self.states[i];
+            if m == 0 {
+                continue;
+            }
+            let (s_m, c_m) = rot[m];
+            let s_m = sign * s_m;
+            let (cv, sv) = (input[i], input[k]);
+            out[i] = cv * c_m - sv * s_m;
+            out[k] = sv * c_m + cv * s_m;
+            k += 1;
+        }
+    }
+}
+
+/// x^0 .. x^(2M).
+fn fill_powers(xp: &mut [f64], x: f64) {
+    let mut v = 1.0;
+    for p in xp.iter_mut() {
+        *p = v;
+        v *= x;
+    }
+}
+
+#[inline]
+fn l_value(e: &LEntry, xp: &[f64]) -> f64 {
+    e.gamma * (xp[e.p1] + e.s * xp[e.p2])
+}
+
+/// (sin m psi, cos m psi) for m = 0..=M by the angle-addition recurrence.
+fn harmonics_of(m_max: usize, sp: f64, cp: f64) -> [(f64, f64); MAX_HARMONICS + 1] {
+    let mut out = [(0.0, 1.0); MAX_HARMONICS + 1];
+    for m in 1..=m_max {
+        let (s, c) = out[m - 1];
+        out[m] = (s * cp + c * sp, c * cp - s * sp);
+    }
+    out
+}
+
+/// Solve L y = b for the set whose L entries are `entries` (row-major), by Gaussian
+/// elimination with partial pivoting on the stack.
+fn solve_l(entries: &[LEntry], xp: &[f64], b: &[f64], y: &mut [f64]) {
+    let n = b.len();
+    if n == 0 {
+        return;
+    }
+    let mut a = [[0.0; MAX_SET + 1]; MAX_SET];
+    for i in 0..n {
+        for j in 0..n {
+            a[i][j] = l_value(&entries[i * n + j], xp);
+        }
+        a[i][n] = b[i];
+    }
+    for col in 0..n {
+        let mut piv = col;
+        for row in col + 1..n {
+            if a[row][col].abs() > a[piv][col].abs() {
+                piv = row;
+            }
+        }
+        a.swap(col, piv);
+        let d = a[col][col];
+        for row in col + 1..n {
+            let f = a[row][col] / d;
+            if f != 0.0 {
+                for k in col..=n {
+                    a[row][k] -= f * a[col][k];
+                }
+            }
+        }
+    }
+    for i in (0..n).rev() {
+        let mut s = a[i][n];
+        for j in i + 1..n {
+            s -= a[i][j] * y[j];
+        }
+        y[i] = s / a[i][i];
+    }
+}
+
+#[cfg(test)]
+#[path = "peters_he_tests.rs"]
+mod tests;

@@ -1,0 +1,317 @@
+//! Tests of the Peters-He wake against closed forms derived independently of its constants.
+
+use super::*;
+use crate::physics::rotor::blade::gauss_legendre;
+
+/// int_0^1 f(x) dx by 40-point Gauss-Legendre (exact for polynomials of degree < 80).
+fn integrate(f: impl Fn(f64) -> f64) -> f64 {
+    gauss_legendre(40)
+        .iter()
+        .map(|&(t, w)| 0.5 * w * f(0.5 * (t + 1.0)))
+        .sum()
+}
+
+/// int_0^(pi/2) g(t) dt by 60-point Gauss-Legendre (smooth integrands).
+fn integrate_angle(g: impl Fn(f64) -> f64) -> f64 {
+    let h = 0.25 * PI;
+    gauss_legendre(60)
+        .iter()
+        .map(|&(t, w)| h * w * g(h * (t + 1.0)))
+        .sum()
+}
+
+#[test]
+fn shape_functions_are_orthonormal_against_the_pressure_functions() {
+    // int_0^1 phi_n^m P_j^m(nu) d nu = delta_nj with P = nu phi: with x = sin t, nu = cos t,
+    // d nu = -sin t dt, the integral is int_0^(pi/2) phi_n phi_j cos t sin t dt.
+    let w = PetersHe::new(4, 7, 4, 12).unwrap();
+    for (a, &(m, n)) in w.states.iter().enumerate() {
+        for (b, &(mb, j)) in w.states.iter().enumerate() {
+            if m != mb || (a < w.cosine) != (b < w.cosine) {
+                continue;
+            }
+            let v = integrate_angle(|t| {
+                w.shape(a, t.sin()) * w.shape(b, t.sin()) * t.cos().powi(2) * t.sin()
+            });
+            let expect = if n == j { 1.0 } else { 0.0 };
+            assert!((v - expect).abs() < 1e-10, "({m},{n})x({m},{j}): {v}");
+        }
+    }
+    // phi_1^0 = sqrt(3), phi_2^1 = sqrt(15/2) x.
+    assert!((w.shape(0, 0.3) - 3f64.sqrt()).abs() < 1e-14);
+    let i21 = w.states.iter().position(|&s| s == (1, 2)).unwrap();
+    assert!((w.shape(i21, 0.5) - 0.5 * 7.5f64.sqrt()).abs() < 1e-14);
+}
+
+#[test]
+fn zero_skew_l_is_the_galerkin_matrix_of_the_axial_actuator_disc() {
+    // Linear axial flow: the inflow at a disc point is the local pressure / (2 rho V). Expand
+    // the pressure in P_n^m(nu) with the coefficients tau and project the inflow on P_j^m:
+    // alpha_j = sum_n tau_n int_0^1 P_n P_j x dx / (2 V), so L_jn(chi = 0) = int_0^1 (1 - x^2)
+    // phi_n phi_j x dx, block-diagonal in m and the same for the cosine and sine sets.
+    let w = PetersHe::new(5, 7, 5, 12).unwrap();
+    let (lc, ls) = w.l_matrices(0.0);
+    for (set, l, offset) in [(w.cosine, &lc, 0), (w.len() - w.cosine, &ls, w.cosine)] {
+        for a in 0..set {
+            for b in 0..set {
+                let (m, _) = w.states[offset + a];
+                let (mb, _) = w.states[offset + b];
+                let galerkin = if m == mb {
+                    integrate(|x| {
+                        (1.0 - x * x) * w.shape(offset + a, x) * w.shape(offset + b, x) * x
+                    })
+                } else {
+                    0.0
+                };
+                let v = l[a * set + b];
+                assert!(
+                    (v - galerkin).abs() < 1e-12,
+                    "{:?} x {:?}: L = {v}, Galerkin {galerkin}",
+                    w.states[offset + a],
+                    w.states[offset + b]
+                );
+            }
+        }
+    }
+    // The (0, 1) entry: 3/4.
+    assert!((lc[0] - 0.75).abs() < 1e-15);
+}
+
+#[test]
+fn l_symmetry_and_the_edgewise_limit() {
+    let w = PetersHe::new(4, 6, 4, 12).unwrap();
+    let x = 0.37;
+    let (lc, ls) = w.l_matrices(x);
+    let c = w.cosine;
+    let sn = w.len() - c;
+    // Away from the m = 0 row and column (whose forcing carries 1/(2 pi), not 1/pi): Gamma is
+    // symmetric for r + m even, antisymmetric for r + m odd, and so is L.
+    for (set, l, off) in [(c, &lc, 0), (sn, &ls, c)] {
+        for a in 0..set {
+            for b in 0..set {
+                let (r, _) = w.states[off + a];
+                let (m, _) = w.states[off + b];
+                if r == 0 || m == 0 {
+                    continue;
+                }
+                let sign = if (r + m) % 2 == 0 { 1.0 } else { -1.0 };
+                assert!((l[a * set + b] - sign * l[b * set + a]).abs() < 1e-14);
+            }
+        }
+    }
+    // m = 0 column = 2 x (m = 0 row) in magnitude, opposite sign for odd r.
+    for a in 0..c {
+        for b in 0..c {
+            let (r, _) = w.states[a];
+            let (m, _) = w.states[b];
+            if r >= 1 && m == 0 {
+                let sign = if r % 2 == 0 { 1.0 } else { -1.0 };
+                assert!((lc[a * c + b] - 2.0 * sign * lc[b * c + a]).abs() < 1e-14);
+            }
+        }
+    }
+    // chi = 90 deg (X = 1): the cosine set loses every coupling with min(r, m) odd (r >= 1),
+    // the sine set every one with min(r, m) even.
+    let (lc, ls) = w.l_matrices(1.0);
+    for (set, l, off, sine) in [(c, &lc, 0, false), (sn, &ls, c, true)] {
+        for a in 0..set {
+            for b in 0..set {
+                let (r, _) = w.states[off + a];
+                let (m, _) = w.states[off + b];
+                if r == 0 {
+                    continue;
+                }
+                let odd = r.min(m) % 2 == 1;
+                if odd != sine {
+                    assert!(l[a * set + b].abs() < 1e-14, "{r} {m} sine {sine}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn uniform_state_has_pitt_peters_apparent_mass() {
+    // In the (lambda0, C_T) form (lambda0 = sqrt(3) alpha, tau = sqrt(3) C_T / 2, times 4 /
+    // sqrt(3)): the apparent mass (4/3) K_1^0 = 8 / (3 pi).
+    let w = PetersHe::new(0, 0, 2, 4).unwrap();
+    assert!((w.mass[0] * 4.0 / 3.0 - 8.0 / (3.0 * PI)).abs() < 1e-15);
+}
+
+/// Integrate the wake to steady state under fixed forcing.
+fn steady(w: &PetersHe, mu_x: f64, mu_y: f64, tau: &[f64]) -> Vec<f64> {
+    let mut a = vec![0.0; w.len()];
+    w.uniform_states(0.05, &mut a);
+    let mut d = vec![0.0; w.len()];
+    for _ in 0..100_000 {
+        w.rates(&a, mu_x, mu_y, 0.0, tau, 1.0, &mut d);
+        for (ai, di) in a.iter_mut().zip(&d) {
+            *ai += 2e-3 * di;
+        }
+    }
+    a
+}
+
+/// The forcing of a thrust C_T whose lift per unit span is proportional to x^k (axisymmetric).
+fn axisymmetric_forcing(w: &PetersHe, ct: f64, k: i32) -> Vec<f64> {
+    // Lift dL/dx = A x^k with int = pi C_T (rho Omega^2 R^4 = 1): A = pi C_T (k + 1).
+    let shape = |x: f64| match k {
+        0 => 1.0,
+        1 => x,
+        _ => x * (1.0 - x * x).sqrt(),
+    };
+    let total = integrate_angle(|t| shape(t.sin()) * t.cos());
+    let moments: Vec<f64> = (0..=w.highest_power)
+        .map(|p| {
+            PI * ct * integrate_angle(|t| shape(t.sin()) * t.sin().powi(p as i32) * t.cos()) / total
+        })
+        .collect();
+    let mut tau = vec![0.0; w.len()];
+    w.add_forcing(&moments, (0.0, 1.0), 1.0, &mut tau);
+    tau
+}
+
+#[test]
+fn one_state_wake_in_hover_and_edgewise_flight() {
+    // (0, 1) alone: tau = sqrt(3) C_T / 2, L = 3/4: steady (16/9) V_T lambda0 = C_T, i.e. 9/8 of
+    // momentum theory, in hover (V_T = lambda0) and edgewise flight (V_T -> mu, Glauert).
+    let w = PetersHe::new(0, 0, 2, 4).unwrap();
+    let ct = 0.006;
+    let tau = axisymmetric_forcing(&w, ct, 1);
+    assert!((tau[0] - 3f64.sqrt() * ct / 2.0).abs() < 1e-15);
+    let a = steady(&w, 0.0, 0.0, &tau);
+    let l0 = w.uniform_inflow(&a);
+    assert!((l0 - (9.0 / 16.0 * ct).sqrt()).abs() < 1e-10, "{l0}");
+    let mu = 0.35;
+    let a = steady(&w, mu, 0.0, &tau);
+    let l0 = w.uniform_inflow(&a);
+    let v_t = (mu * mu + l0 * l0).sqrt();
+    assert!((l0 * v_t * 16.0 / 9.0 - ct).abs() < 1e-10);
+}
+
+#[test]
+fn hover_mean_inflow_tends_to_momentum_theory_with_more_radial_states() {
+    // Uniform disc loading (lift per unit span proportional to x): the linear axial actuator
+    // disc gives exactly momentum theory's sqrt(C_T / 2). The wake's disc-mean inflow errors,
+    // measured for Q = 0, 2, 4, 6, 8: 6.07 %, 4.17 %, 2.48 %, 1.64 %, 1.16 % (the first is
+    // sqrt(9/8) - 1 exactly); the bounds are those rounded up, and the error falls monotonically.
+    // (With the published [V], V for the (0, n > 1) states too, the same errors are 6.07, 0.18,
+    // 1.54, 2.09, 2.37 %: no convergence; see the module doc.)
+    let ct = 0.006;
+    let momentum = (ct / 2.0f64).sqrt();
+    let bounds = [0.0607, 0.0418, 0.0249, 0.0165, 0.0117];
+    let mut last = f64::INFINITY;
+    for (q, bound) in [0usize, 2, 4, 6, 8].into_iter().zip(bounds) {
+        let w = PetersHe::new(0, q, 2, 12).unwrap();
+        let tau = axisymmetric_forcing(&w, ct, 1);
+        let a = steady(&w, 0.0, 0.0, &tau);
+        let err = (w.mean_inflow(&a) / momentum - 1.0).abs();
+        assert!(
+            err < bound && err < last,
+            "Q {q}: {err} (bound {bound}, before {last})"
+        );
+        last = err;
+    }
+}
+
+#[test]
+fn three_state_skew_gain() {
+    // States (0,1), (1,2)c, (1,2)s with thrust forcing only: steady lambda1c / lambda0 =
+    // sqrt(5/2) 2 Gamma_21^10 / (3/4) X, with Gamma_21^10 = pi / (2 sqrt(2/3) sqrt(15)),
+    // i.e. 2.094 X (the mass flows cancel); Pitt-Peters has 15 pi / 32 X = 1.473 X.
+    let w = PetersHe::new(1, 1, 2, 4).unwrap();
+    assert_eq!(w.states, vec![(0, 1), (1, 2), (1, 2)]);
+    let g = gamma(1, 2, 0, 1);
+    assert!((g - PI / (2.0 * (2.0f64 / 3.0).sqrt() * 15f64.sqrt())).abs() < 1e-15);
+    let ct = 0.006;
+    let mut tau = vec![0.0; 3];
+    tau[0] = 3f64.sqrt() * ct / 2.0;
+    let mu = 0.2;
+    let a = steady(&w, mu, 0.0, &tau);
+    let [l0, l1s, l1c] = [
+        w.uniform_inflow(&a),
+        a[2] * 7.5f64.sqrt(),
+        a[1] * 7.5f64.sqrt(),
+    ];
+    let v_t = (mu * mu + l0 * l0).sqrt();
+    let v = (mu * mu + l0 * 2.0 * l0) / v_t;
+    let x = mu / (l0 + v_t);
+    // L^-1 couples back: solve the 2x2 steady system exactly.
+    let l11 = 0.75;
+    let l13 = -x * g; // row (0,1), column (1,2): X^1 Gamma_12^01 = -X Gamma
+    let l31 = 2.0 * x * g;
+    let l33 = (1.0 - x * x) * gamma(1, 2, 1, 2);
+    // alpha = L V^-1 tau / 2 with tau_(1,2) = 0.
+    let a0 = l11 * tau[0] / (2.0 * v_t);
+    let a1 = l31 * tau[0] / (2.0 * v_t);
+    let _ = (l13, l33, v);
+    assert!(
+        (a[0] - a0).abs() < 1e-10 && (a[1] - a1).abs() < 1e-10,
+        "{a:?}"
+    );
+    assert!(l1s.abs() < 1e-12);
+    let gain = l1c / l0 / x;
+    assert!((gain - 7.5f64.sqrt() * 2.0 * g / (3f64.sqrt() * 0.75)).abs() < 1e-9);
+    assert!((gain - 2.0944).abs() < 1e-3, "{gain}");
+}
+
+#[test]
+fn mirror_symmetry_flips_the_lateral_inflow() {
+    // Mirror in y (rotation the other way round): mu_y -> -mu_y and psi -> -psi, so the sine
+    // forcing and the sine states change sign, the cosine states not.
+    let w = PetersHe::new(3, 4, 3, 10).unwrap();
+    let mut tau: Vec<f64> = (0..w.len())
+        .map(|i| 1e-3 * (1.0 + 0.1 * i as f64))
+        .collect();
+    tau[0] = 0.005;
+    let a = steady(&w, 0.15, 0.05, &tau);
+    let mut tm = tau.clone();
+    for t in &mut tm[w.cosine..] {
+        *t = -*t;
+    }
+    let b = steady(&w, 0.15, -0.05, &tm);
+    for i in 0..w.len() {
+        let s = if i < w.cosine { 1.0 } else { -1.0 };
+        assert!(
+            (a[i] - s * b[i]).abs() < 1e-12,
+            "state {i}: {} {}",
+            a[i],
+            b[i]
+        );
+    }
+}
+
+#[test]
+fn identical_blades_force_only_multiples_of_the_blade_count() {
+    let n = 4;
+    let w = PetersHe::new(6, 7, n, 10).unwrap();
+    let moments: Vec<f64> = (0..=7).map(|p| 1.0 / (p as f64 + 2.0)).collect();
+    for psi0 in [0.0, 0.3, 1.1] {
+        let mut tau = vec![0.0; w.len()];
+        for k in 0..n {
+            let psi = psi0 + 2.0 * PI * k as f64 / n as f64;
+            w.add_forcing(&moments, psi.sin_cos(), 1.0, &mut tau);
+        }
+        for (i, &(m, _)) in w.states.iter().enumerate() {
+            if m % n != 0 {
+                assert!(tau[i].abs() < 1e-14, "m {m}: {}", tau[i]);
+            } else if m == 0 {
+                assert!(tau[i].abs() > 1e-3);
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_wake_sizes_are_one_line_errors() {
+    for (m, q, n, st) in [
+        (9, 9, 5, 12),
+        (5, 5, 2, 12),
+        (4, 3, 4, 12),
+        (4, 10, 4, 12),
+        (4, 8, 4, 8),
+    ] {
+        let e = PetersHe::new(m, q, n, st).unwrap_err();
+        assert!(!e.contains('\n') && e.contains("inflow."), "{e}");
+    }
+}
