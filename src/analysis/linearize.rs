@@ -172,7 +172,7 @@ pub fn linear_states(model: &Model) -> (Vec<usize>, Vec<String>, Vec<StateKind>)
             idx.push(s.flap_rate + k);
             kinds.push(StateKind::FlapRate);
         }
-        for k in 0..3 {
+        for k in 0..s.inflow_states {
             idx.push(s.inflow + k);
             kinds.push(StateKind::Inflow);
         }

@@ -65,7 +65,9 @@ impl<'a> PeriodicEvaluator<'a> {
         let p = simulate_passage(self.model, &point.state, &point.controls, false)?;
         let mut sum = 0.0;
         for s in &self.model.slots {
-            for i in (s.flap..s.flap + 2 * s.coordinates).chain(s.inflow..s.inflow + 3) {
+            for i in
+                (s.flap..s.flap + 2 * s.coordinates).chain(s.inflow..s.inflow + s.inflow_states)
+            {
                 sum += (p.x_relabelled[i] - p.x_start[i]).powi(2);
             }
         }

@@ -82,7 +82,9 @@ impl TrimProblem {
             frozen.push(eq(Quantity::Output(Output::Beta), c.sideslip));
         }
         for s in &model.slots {
-            for i in (s.flap..s.flap + 2 * s.coordinates).chain(s.inflow..s.inflow + 3) {
+            for i in
+                (s.flap..s.flap + 2 * s.coordinates).chain(s.inflow..s.inflow + s.inflow_states)
+            {
                 floated.push(Unknown::State(i));
                 frozen.push(eq(Quantity::Derivative(i), 0.0));
             }

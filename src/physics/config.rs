@@ -297,6 +297,44 @@ pub struct MainRotorConfig {
     /// Where the hub drag acts, body axes relative to the CG, m (default: the hub `position`).
     #[serde(default)]
     pub hub_drag_position: Option<[f64; 3]>,
+    /// Inflow model (absent: Pitt-Peters, the default, bit for bit the model before this key):
+    /// `inflow = { model = "peters-he", harmonics = M, highest_power = Q }` for the Peters-He
+    /// finite-state wake (docs/inflow.md; M and Q default to the blade count N).
+    #[serde(default)]
+    pub inflow: Option<InflowConfig>,
+}
+
+/// The `inflow` table of a main rotor.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InflowConfig {
+    pub model: InflowModelName,
+    /// Peters-He azimuthal harmonics M (default N).
+    #[serde(default)]
+    pub harmonics: Option<usize>,
+    /// Peters-He highest radial power Q (default N).
+    #[serde(default)]
+    pub highest_power: Option<usize>,
+}
+
+/// The inflow models.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum InflowModelName {
+    PittPeters,
+    PetersHe,
+}
+
+impl MainRotorConfig {
+    /// The Peters-He wake's (M, Q) if the rotor uses it, with the defaults filled in.
+    pub fn peters_he(&self) -> Option<(usize, usize)> {
+        let cfg = self.inflow.as_ref()?;
+        if cfg.model != InflowModelName::PetersHe {
+            return None;
+        }
+        let (m, q) = crate::physics::rotor::peters_he::default_for_blades(self.blades);
+        Some((cfg.harmonics.unwrap_or(m), cfg.highest_power.unwrap_or(q)))
+    }
 }
 
 /// How a main rotor loses lift towards its tips.
@@ -1061,6 +1099,20 @@ fn validate_main_rotor(c: &Check, p: &str, r: &MainRotorConfig) -> Result<(), Co
                 r.radial_stations
             ),
         ));
+    }
+    if let Some(inflow) = &r.inflow {
+        if inflow.model == InflowModelName::PittPeters
+            && (inflow.harmonics.is_some() || inflow.highest_power.is_some())
+        {
+            return Err(c.fail(
+                k("inflow"),
+                "harmonics and highest_power belong to model = \"peters-he\"".to_string(),
+            ));
+        }
+    }
+    if let Some((m, q)) = r.peters_he() {
+        crate::physics::rotor::peters_he::PetersHe::new(m, q, r.blades, r.radial_stations)
+            .map_err(|e| c.fail(k("inflow"), e))?;
     }
     Ok(())
 }

@@ -34,7 +34,7 @@ use crate::physics::frames::{body_to_earth, Vec3};
 use crate::physics::rotor::blade::Pitch;
 use crate::physics::rotor::flap_map::map_flap_state;
 use crate::physics::rotor::mbc::{BladeMode, BladeModeError, FlapBasis, VirtualFlap};
-use crate::physics::rotor::{MainRotor, RotorOutput, RotorState};
+use crate::physics::rotor::{MainRotor, RotorError, RotorOutput, RotorState};
 use crate::physics::tail_rotor::{TailRotor, TailRotorOutput};
 use crate::physics::wing::{Wake, WingPanel};
 use std::f64::consts::PI;
@@ -70,8 +70,11 @@ pub struct RotorSlots {
     pub flap: usize,
     /// First index of b_dot (C entries).
     pub flap_rate: usize,
-    /// First index of (lambda0, lambda1s, lambda1c).
+    /// First index of the inflow states: Pitt-Peters' (lambda0, lambda1s, lambda1c), or the
+    /// Peters-He wake's ([`crate::physics::rotor::peters_he::PetersHe::states`]).
     pub inflow: usize,
+    /// Number of inflow states (3 for Pitt-Peters).
+    pub inflow_states: usize,
     /// Index of psi_r.
     pub azimuth: usize,
 }
@@ -330,20 +333,25 @@ impl Model {
         let mut slots = Vec::new();
         let mut next = body_index::COUNT;
         for rc in &config.main_rotor {
-            let rotor = MainRotor::new(rc, mode, flap).map_err(|error| ModelError::BladeMode {
-                rotor: rc.name.clone(),
-                error,
+            let rotor = MainRotor::new(rc, mode, flap).map_err(|error| match error {
+                RotorError::BladeMode(error) => ModelError::BladeMode {
+                    rotor: rc.name.clone(),
+                    error,
+                },
+                RotorError::Inflow(e) => ModelError::BadInput(format!("rotor '{}': {e}", rc.name)),
             })?;
             let n = rotor.coordinates();
+            let k = rotor.inflow_states();
             slots.push(RotorSlots {
                 blades: rc.blades,
                 coordinates: n,
                 flap: next,
                 flap_rate: next + n,
                 inflow: next + 2 * n,
-                azimuth: next + 2 * n + 3,
+                inflow_states: k,
+                azimuth: next + 2 * n + k,
             });
-            next += 2 * n + 4;
+            next += 2 * n + k + 1;
             rotors.push(rotor);
         }
         let mut surfaces = Vec::new();
@@ -542,8 +550,9 @@ impl Model {
             );
             out[to_slot.flap..to_slot.flap + c].copy_from_slice(&b);
             out[to_slot.flap_rate..to_slot.flap_rate + c].copy_from_slice(&b_dot);
-            out[to_slot.inflow..to_slot.inflow + 3]
-                .copy_from_slice(&x[from_slot.inflow..from_slot.inflow + 3]);
+            let k = to_slot.inflow_states.min(from_slot.inflow_states);
+            out[to_slot.inflow..to_slot.inflow + k]
+                .copy_from_slice(&x[from_slot.inflow..from_slot.inflow + k]);
             out[to_slot.azimuth] = psi_r;
         }
         for (to, from) in self.wake_slots.iter().zip(&from.wake_slots) {
@@ -569,9 +578,10 @@ impl Model {
             let coords = r.basis.names();
             names.extend(coords.iter().map(|c| format!("{}.{c}", r.name)));
             names.extend(coords.iter().map(|c| format!("{}.{c}_dot", r.name)));
-            for s in ["lambda0", "lambda1s", "lambda1c", "psi_r"] {
+            for s in r.inflow_state_names() {
                 names.push(format!("{}.{s}", r.name));
             }
+            names.push(format!("{}.psi_r", r.name));
         }
         for w in &self.wake_slots {
             names.push(format!("{}.wake", self.surfaces[w.surface].kind.section()));
@@ -599,7 +609,7 @@ impl Model {
             for _ in 0..50 {
                 lam = ct / (2.0 * (mu * mu + lam * lam).sqrt());
             }
-            x[s.inflow] = lam;
+            r.uniform_inflow_states(lam, &mut x[s.inflow..s.inflow + s.inflow_states]);
         }
         for w in &self.wake_slots {
             x[w.index] = self.quasi_static_wake(w, &x);
@@ -701,13 +711,14 @@ impl Model {
         let v_air = self.air_velocity(v, euler);
 
         let mut main = Loads::default();
+        let mut inflow_rate = [0.0; crate::physics::rotor::peters_he::MAX_STATES];
         for (i, (rotor, s)) in self.rotors.iter().zip(&self.slots).enumerate() {
             let pitch = self.rotor_pitch(i, u);
             let n = s.coordinates;
             let state = RotorState {
                 flap: &x[s.flap..s.flap + n],
                 flap_rate: &x[s.flap_rate..s.flap_rate + n],
-                inflow: [x[s.inflow], x[s.inflow + 1], x[s.inflow + 2]],
+                inflow: &x[s.inflow..s.inflow + s.inflow_states],
                 azimuth: x[s.azimuth],
             };
             let hub_velocity = v_air + omega.cross(&rotor.position);
@@ -719,8 +730,10 @@ impl Model {
                 &air,
                 &pitch,
                 &mut x_dot[s.flap_rate..s.flap_rate + n],
+                &mut inflow_rate[..s.inflow_states],
             );
-            x_dot[s.inflow..s.inflow + 3].copy_from_slice(&out.inflow_rate);
+            x_dot[s.inflow..s.inflow + s.inflow_states]
+                .copy_from_slice(&inflow_rate[..s.inflow_states]);
             x_dot[s.azimuth] = rotor.omega;
             main.force += out.hub_force;
             main.moment += out.hub_moment + rotor.position.cross(&out.hub_force);
@@ -774,7 +787,7 @@ impl Model {
             );
             let omega_r = rotor.omega * rotor.radius;
             let hub = rotor.to_local * (v_air + omega.cross(&rotor.position)) / omega_r;
-            let lambda0 = x[s.inflow];
+            let lambda0 = rotor.three_state_inflow(&x[s.inflow..s.inflow + s.inflow_states])[0];
             let wake = if panel.cfg.wake_fraction > 0.0 {
                 panel.wake(
                     lambda0,
@@ -865,7 +878,7 @@ impl Model {
         let hub_velocity = v_air + omega.cross(&rotor.position);
         let hub = rotor.to_local * hub_velocity / omega_r;
         let point = rotor.to_local * (srf.position - rotor.position);
-        let lambda0 = x[s.inflow];
+        let lambda0 = rotor.three_state_inflow(&x[s.inflow..s.inflow + s.inflow_states])[0];
         let immersion = rotor_wake(point, hub, lambda0, rotor.radius);
         let w_qs = srf.wake_factor * lambda0 * omega_r * immersion;
         let speed = (rotor.shaft_down() * (lambda0 * omega_r) - hub_velocity).norm();
@@ -903,7 +916,7 @@ impl Model {
                 beta0: o.beta0,
                 beta1s: o.beta1s,
                 beta1c: o.beta1c,
-                lambda: [x[s.inflow], x[s.inflow + 1], x[s.inflow + 2]],
+                lambda: r.three_state_inflow(&x[s.inflow..s.inflow + s.inflow_states]),
                 thrust: o.thrust,
                 torque: o.torque,
                 power: o.power,

@@ -12,8 +12,9 @@ use crate::fmi::core::table::VariableType;
 /// trailer; 3: the three wind inputs after the four control increments; 4: the core's fields
 /// time, last successful time and terminated before the model's, the FMI core split; 5: the
 /// parameter nacelle_trim, the input d_nacelle and the run's nacelle angle; 6: the parameter
-/// aircraft_type).
-pub const FORMAT_VERSION: u32 = 6;
+/// aircraft_type; 7: the run's state vector carries a rotor's Peters-He wake states instead of
+/// the three Pitt-Peters ones when its aircraft file chooses that inflow).
+pub const FORMAT_VERSION: u32 = 7;
 
 /// The running part of a state: after initialization.
 #[derive(Debug, Clone, PartialEq)]

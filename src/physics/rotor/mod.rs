@@ -19,7 +19,8 @@ use crate::physics::config::MAX_BLADES;
 use crate::physics::config::{helicopter_weight, MainRotorConfig, NacelleConfig, Rotation};
 use crate::physics::frames::{rot_x, rot_y, Mat3, Vec3};
 use blade::{
-    blade_loads_at, gauss_legendre, BladeProperties, HubMotion, Inflow, Pitch, SectionAero, Station,
+    blade_loads_at, blade_loads_wake, gauss_legendre, BladeProperties, HubMotion, Inflow, Pitch,
+    SectionAero, Station, WakeBlade,
 };
 use flap_map::FlapLayout;
 use inflow::{pitt_peters_rates, AeroCoefficients};
@@ -27,7 +28,23 @@ use mbc::{
     real_azimuths, real_differential, real_pinv_weight, BladeMode, BladeModeError, BladeSet,
     Column, FlapBasis, VirtualFlap,
 };
+use peters_he::{PetersHe, MAX_POWER};
 use std::f64::consts::PI;
+
+/// Why a rotor cannot be built.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RotorError {
+    /// The blade mode does not fit the rotor.
+    BladeMode(BladeModeError),
+    /// The inflow model's size does not fit the rotor (one line).
+    Inflow(String),
+}
+
+impl From<BladeModeError> for RotorError {
+    fn from(e: BladeModeError) -> RotorError {
+        RotorError::BladeMode(e)
+    }
+}
 
 /// A main rotor ready for evaluation.
 #[derive(Debug, Clone)]
@@ -59,6 +76,8 @@ pub struct MainRotor {
     virtual_rows: Vec<[f64; 4]>,
     /// Pitt-Peters forced by the aerodynamic hub moments too (else thrust only).
     inflow_moment_forcing: bool,
+    /// The Peters-He wake, if the rotor uses it instead of Pitt-Peters (config `inflow`).
+    pub wake: Option<PetersHe>,
     /// Induced-power factor kappa: the blades see kappa lambda0 (config
     /// `induced_power_factor`; 1 leaves the momentum-theory inflow unchanged).
     pub induced_power_factor: f64,
@@ -106,8 +125,9 @@ pub struct RotorState<'a> {
     pub flap: &'a [f64],
     /// Multi-blade flapping rates b_dot, rad/s.
     pub flap_rate: &'a [f64],
-    /// Pitt-Peters inflow (lambda0, lambda1s, lambda1c).
-    pub inflow: [f64; 3],
+    /// Inflow states: Pitt-Peters (lambda0, lambda1s, lambda1c), or the Peters-He wake's
+    /// states ([`PetersHe::states`] order).
+    pub inflow: &'a [f64],
     /// Rotor azimuth psi_r of blade 1, rad.
     pub azimuth: f64,
 }
@@ -115,8 +135,6 @@ pub struct RotorState<'a> {
 /// Everything the rotor produces at one instant, besides the flap accelerations.
 #[derive(Debug, Clone, Copy)]
 pub struct RotorOutput {
-    /// d(lambda)/dt, 1/s.
-    pub inflow_rate: [f64; 3],
     /// Total force on the hub, body axes, N.
     pub hub_force: Vec3,
     /// Total moment on the hub about the hub centre, body axes, N m.
@@ -142,7 +160,7 @@ impl MainRotor {
         cfg: &MainRotorConfig,
         mode: BladeMode,
         flap: VirtualFlap,
-    ) -> Result<MainRotor, BladeModeError> {
+    ) -> Result<MainRotor, RotorError> {
         let n = cfg.blades;
         let (virtual_set, basis) = match mode {
             BladeMode::Real => (None, FlapBasis::Real(n)),
@@ -241,6 +259,12 @@ impl MainRotor {
             }),
             virtual_set,
             inflow_moment_forcing: cfg.inflow_moment_forcing,
+            wake: match cfg.peters_he() {
+                Some((m, q)) => {
+                    Some(PetersHe::new(m, q, n, cfg.radial_stations).map_err(RotorError::Inflow)?)
+                }
+                None => None,
+            },
             induced_power_factor: cfg.induced_power_factor,
             mount,
             hub_drag_area: cfg.hub_drag_area,
@@ -324,6 +348,42 @@ impl MainRotor {
         self.columns.len()
     }
 
+    /// Number of inflow states: 3 (Pitt-Peters) or the wake's.
+    pub fn inflow_states(&self) -> usize {
+        self.wake.as_ref().map_or(3, PetersHe::len)
+    }
+
+    /// Names of the inflow states (without the rotor prefix).
+    pub fn inflow_state_names(&self) -> Vec<String> {
+        match &self.wake {
+            None => ["lambda0", "lambda1s", "lambda1c"]
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+            Some(w) => w.state_names(),
+        }
+    }
+
+    /// The inflow as Pitt-Peters' (lambda0, lambda1s, lambda1c) from the inflow states: the
+    /// states themselves, or the wake's disc mean and linear first-harmonic fit.
+    pub fn three_state_inflow(&self, states: &[f64]) -> [f64; 3] {
+        match &self.wake {
+            None => [states[0], states[1], states[2]],
+            Some(w) => w.equivalent_three_state(states),
+        }
+    }
+
+    /// Inflow states for a uniform inflow `lambda0` (written into `out`).
+    pub fn uniform_inflow_states(&self, lambda0: f64, out: &mut [f64]) {
+        match &self.wake {
+            None => {
+                out.fill(0.0);
+                out[0] = lambda0;
+            }
+            Some(w) => w.uniform_states(lambda0, out),
+        }
+    }
+
     /// What the flap coordinates mean (for mapping them across a mode switch).
     pub fn flap_layout(&self) -> FlapLayout {
         FlapLayout {
@@ -357,7 +417,7 @@ impl MainRotor {
     }
 
     /// Evaluate the rotor; the flap accelerations d(b_dot)/dt (rad/s^2, one per coordinate) are
-    /// written into `flap_accel`. `hub_velocity` (m/s) and `body_rate` (rad/s) are in body axes;
+    /// written into `flap_accel`, the inflow states' rates (1/s) into `inflow_rate`. `hub_velocity` (m/s) and `body_rate` (rad/s) are in body axes;
     /// the hub velocity is that of the hub centre relative to the air; `air` gives the density
     /// and (for Mach-dependent sections) the speed of sound. No heap allocation.
     pub fn evaluate(
@@ -368,6 +428,7 @@ impl MainRotor {
         air: &Air,
         pitch: &Pitch,
         flap_accel: &mut [f64],
+        inflow_rate: &mut [f64],
     ) -> RotorOutput {
         let density = air.density;
         let om = self.omega;
@@ -382,11 +443,18 @@ impl MainRotor {
         };
         // The blades see kappa lambda0 (kappa = 1: exactly the state); the state itself, which
         // sets the mass flow of Pitt-Peters and the wake, stays the momentum-theory inflow.
-        let inflow = Inflow {
-            lambda0: self.induced_power_factor * state.inflow[0],
-            lambda1s: state.inflow[1],
-            lambda1c: state.inflow[2],
+        let inflow = match &self.wake {
+            None => Inflow {
+                lambda0: self.induced_power_factor * state.inflow[0],
+                lambda1s: state.inflow[1],
+                lambda1c: state.inflow[2],
+            },
+            Some(_) => Inflow::default(),
         };
+        // The wake's forcing (hub axes) and its per-blade scale N/N_V / (rho Omega^2 R^4).
+        let mut tau = [0.0; peters_he::MAX_STATES];
+        let tau_scale = self.virtual_set.as_ref().map_or(1.0, |s| s.load_scale)
+            / (density * om * om * self.radius.powi(4));
         // Real blades: their azimuths now; virtual blades: the fixed set.
         let real_psi;
         let (azimuths, k_count): (&[f64], usize) = match &self.virtual_set {
@@ -426,7 +494,28 @@ impl MainRotor {
                 Some(_) => self.virtual_trig[k],
                 None => psi.sin_cos(),
             };
-            let loads = blade_loads_at(&self.blade, &hub, &inflow, pitch, trig, beta, beta_dot);
+            let loads = match &self.wake {
+                None => blade_loads_at(&self.blade, &hub, &inflow, pitch, trig, beta, beta_dot),
+                Some(w) => {
+                    let powers = w.highest_power + 1;
+                    let mut poly = [0.0; MAX_POWER + 1];
+                    let mut moments = [0.0; MAX_POWER + 1];
+                    w.blade_polynomial(
+                        state.inflow,
+                        trig,
+                        self.induced_power_factor,
+                        &mut poly[..powers],
+                    );
+                    let wake = WakeBlade {
+                        coefficients: &poly[..powers],
+                        moments: &mut moments[..powers],
+                    };
+                    let loads =
+                        blade_loads_wake(&self.blade, &hub, wake, pitch, trig, beta, beta_dot);
+                    w.add_forcing(&moments[..powers], trig, tau_scale, &mut tau);
+                    loads
+                }
+            };
             force += loads.force;
             moment += loads.moment;
             aero_force += loads.aero_force;
@@ -465,7 +554,22 @@ impl MainRotor {
                 ..coefficients
             }
         };
-        let inflow_rate = pitt_peters_rates(state.inflow, mu.x, mu.y, -mu.z, forcing, om);
+        match &self.wake {
+            None => {
+                let lambda = [state.inflow[0], state.inflow[1], state.inflow[2]];
+                inflow_rate[..3]
+                    .copy_from_slice(&pitt_peters_rates(lambda, mu.x, mu.y, -mu.z, forcing, om));
+            }
+            Some(w) => w.rates(
+                state.inflow,
+                mu.x,
+                mu.y,
+                -mu.z,
+                &tau[..w.len()],
+                om,
+                &mut inflow_rate[..w.len()],
+            ),
+        }
 
         let to_body = self.to_local.transpose();
         let torque = aero_moment.z;
@@ -475,7 +579,6 @@ impl MainRotor {
         let weight = if k_count >= 3 { 2.0 / kf } else { 1.0 / kf };
         let (beta1s, beta1c) = (weight * fit_s, weight * fit_c);
         RotorOutput {
-            inflow_rate,
             hub_force: to_body * force,
             hub_moment: to_body * moment * self.mirror,
             thrust: -aero_force.z,

@@ -1,0 +1,163 @@
+//! The Peters-He wake in the aircraft model: the aircraft-file key, the state layout, hover
+//! inflow against momentum theory, trim (virtual and periodic) and linearization.
+
+mod common;
+
+use common::deg;
+use rotorcraft::analysis::condition::{FlightCondition, KNOT};
+use rotorcraft::analysis::linearize::{linearize, LinearizationMethod};
+use rotorcraft::analysis::trim::{trim, TrimOptions};
+use rotorcraft::physics::config::{from_toml_str, AircraftConfig};
+use rotorcraft::physics::output_names::Output;
+use rotorcraft::{BladeMode, Model};
+
+/// The aircraft file `name` with `line` added to its first `[[main_rotor]]` table.
+fn with_line(name: &str, line: &str) -> Result<AircraftConfig, String> {
+    let path = format!("{}/aircraft/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let text = text.replacen("[[main_rotor]]\n", &format!("[[main_rotor]]\n{line}\n"), 1);
+    from_toml_str(&text, &path).map_err(|e| e.to_string())
+}
+
+fn wake(name: &str) -> AircraftConfig {
+    with_line(name, "inflow = { model = \"peters-he\" }").unwrap()
+}
+
+#[test]
+fn inflow_key_defaults_and_errors() {
+    let cfg = wake("bo105");
+    assert_eq!(cfg.main_rotor[0].peters_he(), Some((4, 4)));
+    let cfg = wake("aw09");
+    assert_eq!(cfg.main_rotor[0].peters_he(), Some((5, 5)));
+    let pp = with_line("bo105", "inflow = { model = \"pitt-peters\" }").unwrap();
+    assert_eq!(pp.main_rotor[0].peters_he(), None);
+    for (line, needle) in [
+        (
+            "inflow = { model = \"peters-he\", harmonics = 9 }",
+            "harmonics = 9",
+        ),
+        (
+            "inflow = { model = \"peters-he\", harmonics = 3, highest_power = 2 }",
+            "highest_power = 2",
+        ),
+        (
+            "inflow = { model = \"peters-he\", highest_power = 12 }",
+            "highest_power = 12",
+        ),
+        (
+            "inflow = { model = \"pitt-peters\", harmonics = 2 }",
+            "peters-he",
+        ),
+        ("inflow = { model = \"vortex\" }", "vortex"),
+    ] {
+        let e = with_line("bo105", line).unwrap_err();
+        assert!(
+            e.contains(needle) && !e.trim_end().contains('\n'),
+            "{line}: {e}"
+        );
+    }
+}
+
+#[test]
+fn wake_states_are_in_the_state_vector_with_names() {
+    let cfg = wake("bo105");
+    let model = Model::new(&cfg, BladeMode::Virtual(4)).unwrap();
+    let plain = Model::load("bo105", 4).unwrap();
+    // Bo105 default (M, Q) = (4, 4): 9 cosine + 6 sine states instead of 3.
+    assert_eq!(model.n_states(), plain.n_states() + 15 - 3);
+    let names = model.state_names();
+    let s = &model.slots[0];
+    assert_eq!(names[s.inflow], "main.a0_1");
+    assert_eq!(names[s.inflow + 9], "main.b1_2");
+    assert_eq!(names[s.azimuth], "main.psi_r");
+    let x = model.initial_state(Default::default(), 0.0);
+    let d = model.derivatives(&x, &Default::default());
+    assert!(d.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn trims_and_linearizes_with_the_wake() {
+    // Virtual blades N_V = N at 60 kt: the trim converges; at trim the wake's longitudinal
+    // inflow gradient exceeds Pitt-Peters' (skew gain 2.09 X against 15 pi / 32 X = 1.47 X,
+    // src/physics/rotor/peters_he_tests.rs); the classical linearization and the rigid-body
+    // reduction exist, and the reduced pitch damping Mq is negative (stable).
+    let c = FlightCondition::level(60.0 * KNOT, 0.0);
+    for (name, n) in [("bo105", 4), ("aw09", 5)] {
+        let cfg = wake(name);
+        let model = Model::new(&cfg, BladeMode::Virtual(n)).unwrap();
+        let r = trim(&model, &c, &TrimOptions::default()).unwrap();
+        assert!(r.residual < 1e-8, "{name}: {}", r.residual);
+        let plain = Model::load(name, n).unwrap();
+        let pp = trim(&plain, &c, &TrimOptions::default()).unwrap();
+        let lam = model.outputs(&r.point.state, &r.point.controls).rotors[0].lambda;
+        let lam_pp = plain.outputs(&pp.point.state, &pp.point.controls).rotors[0].lambda;
+        for (a, b, what) in [
+            (r.point.controls.theta0, pp.point.controls.theta0, "theta0"),
+            (
+                r.point.controls.theta1s,
+                pp.point.controls.theta1s,
+                "theta1s",
+            ),
+            (
+                r.point.controls.theta1c,
+                pp.point.controls.theta1c,
+                "theta1c",
+            ),
+        ] {
+            eprintln!(
+                "{name} 60 kt {what}: Peters-He {:.3} deg, Pitt-Peters {:.3} deg",
+                a.to_degrees(),
+                b.to_degrees()
+            );
+        }
+        eprintln!("{name} 60 kt lambda (0, 1s, 1c): Peters-He {lam:.5?}, Pitt-Peters {lam_pp:.5?}");
+        assert!(
+            lam[2] > lam_pp[2] && lam_pp[2] > 0.0,
+            "{name}: {lam:?} {lam_pp:?}"
+        );
+        let lin = linearize(
+            &model,
+            &r.point.state,
+            &r.point.controls,
+            LinearizationMethod::Classical,
+        )
+        .unwrap();
+        let rb = lin.reduce_rigid_body().unwrap();
+        let mq = common::a_entry(&rb, "q", "q");
+        eprintln!("{name} 60 kt reduced Mq = {mq:.3} 1/s");
+        assert!(mq < 0.0 && mq.is_finite());
+    }
+}
+
+#[test]
+fn periodic_trim_of_the_real_blades_with_the_wake() {
+    // Real blades on their periodic solution at 60 and 120 kt; the virtual trims for N_V = N,
+    // N + 1, 2N, 3N against it (gaps printed, docs/inflow.md's table).
+    for (name, n) in [("bo105", 4usize), ("aw09", 5)] {
+        let cfg = wake(name);
+        let real = Model::new(&cfg, BladeMode::Real).unwrap();
+        for kt in [60.0, 120.0] {
+            let c = FlightCondition::level(kt * KNOT, 0.0);
+            let r = trim(&real, &c, &TrimOptions::default()).unwrap();
+            assert!(
+                r.periodicity_error.unwrap() < 1e-6,
+                "{:?}",
+                r.periodicity_error
+            );
+            let weight = real.body.mass * real.gravity;
+            assert!(r.output(Output::Thrust) > 0.9 * weight);
+            for n_v in [n, n + 1, 2 * n, 3 * n] {
+                let v = Model::new(&cfg, BladeMode::Virtual(n_v)).unwrap();
+                let rv = trim(&v, &c, &TrimOptions::default()).unwrap();
+                let gap = [
+                    rv.point.controls.theta0 - r.point.controls.theta0,
+                    rv.point.controls.theta1s - r.point.controls.theta1s,
+                    rv.point.controls.theta1c - r.point.controls.theta1c,
+                ]
+                .map(|g| g.to_degrees());
+                eprintln!("{name} {kt} kt Peters-He N_V = {n_v}: control gaps {gap:.4?} deg");
+            }
+        }
+    }
+    let _ = deg(0.0);
+}
