@@ -420,6 +420,7 @@ impl MainRotor {
     /// written into `flap_accel`, the inflow states' rates (1/s) into `inflow_rate`. `hub_velocity` (m/s) and `body_rate` (rad/s) are in body axes;
     /// the hub velocity is that of the hub centre relative to the air; `air` gives the density
     /// and (for Mach-dependent sections) the speed of sound. No heap allocation.
+    #[allow(clippy::too_many_arguments)]
     pub fn evaluate(
         &self,
         state: &RotorState,

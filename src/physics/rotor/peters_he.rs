@@ -111,7 +111,7 @@ pub fn shape_coefficients(m: usize, n: usize) -> [f64; MAX_POWER + 1] {
 pub fn gamma(r: usize, j: usize, m: usize, n: usize) -> f64 {
     let hh = (h_factor(m, n) * h_factor(r, j)).sqrt();
     let (nf, jf) = (n as f64, j as f64);
-    if (r + m) % 2 == 0 {
+    if (r + m).is_multiple_of(2) {
         let e = (n + j) as i64 / 2 - r as i64;
         let sign = if e.rem_euclid(2) == 0 { 1.0 } else { -1.0 };
         sign * 2.0 * ((2.0 * nf + 1.0) * (2.0 * jf + 1.0)).sqrt()
@@ -521,8 +521,9 @@ fn solve_l(entries: &[LEntry], xp: &[f64], b: &[f64], y: &mut [f64]) {
         for row in col + 1..n {
             let f = a[row][col] / d;
             if f != 0.0 {
-                for k in col..=n {
-                    a[row][k] -= f * a[col][k];
+                let pivot_row = a[col];
+                for (v, p) in a[row][col..=n].iter_mut().zip(&pivot_row[col..=n]) {
+                    *v -= f * p;
                 }
             }
         }
