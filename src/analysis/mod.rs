@@ -18,6 +18,7 @@
 pub mod condition;
 pub mod evaluator;
 pub mod harmonics;
+pub mod isolated_rotor;
 pub mod linearize;
 pub mod metrics;
 pub mod modes;

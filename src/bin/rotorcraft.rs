@@ -72,6 +72,57 @@ enum Command {
     /// Trim (and linearize) over a grid of speed, altitude, climb angle, turn rate and mass,
     /// on all cores, with continuation along the speed axis.
     Sweep(SweepArgs),
+    /// One rotor alone in a wind tunnel: hub fixed, shaft tilted by --shaft-angle (positive
+    /// aft), wind along the tunnel axis; controls theta = theta0 + theta_tw r/R + theta1s sin psi
+    /// + theta1c cos psi (psi = 0 downstream, in the sense of rotation), as in the aircraft
+    /// files, or --trim-ct (zero first-harmonic flapping). JSON on stdout.
+    Rotor(RotorArgs),
+}
+
+#[derive(Args)]
+struct RotorArgs {
+    /// TOML file with a [[main_rotor]] table (any aircraft file) or a built-in aircraft.
+    #[arg(long)]
+    rotor: String,
+    /// Which [[main_rotor]] (by name; default the first).
+    #[arg(long)]
+    rotor_name: Option<String>,
+    /// Tunnel speed, m/s.
+    #[arg(long, allow_negative_numbers = true)]
+    airspeed: f64,
+    /// Shaft angle, deg, positive tilted aft (a propulsive rotor has a negative angle).
+    #[arg(long, allow_negative_numbers = true)]
+    shaft_angle: f64,
+    /// Rotor speed, rpm.
+    #[arg(long, allow_negative_numbers = true)]
+    rpm: f64,
+    /// Air density, kg/m^3 (default ISA sea level).
+    #[arg(long, default_value_t = 1.225, allow_negative_numbers = true)]
+    density: f64,
+    /// `real` or a number of virtual blades N_V.
+    #[arg(long, default_value = "real", value_parser = parse_blades)]
+    blades: usize,
+    /// `pitt-peters`, `peters-he` or `peters-he:M,Q` (default: the rotor table's).
+    #[arg(long)]
+    inflow: Option<String>,
+    /// Collective at the blade root, deg.
+    #[arg(long, allow_negative_numbers = true)]
+    theta0: Option<f64>,
+    /// Lateral cyclic (cos psi), deg.
+    #[arg(long, allow_negative_numbers = true)]
+    theta1c: Option<f64>,
+    /// Longitudinal cyclic (sin psi), deg.
+    #[arg(long, allow_negative_numbers = true)]
+    theta1s: Option<f64>,
+    /// Trim theta0, theta1c, theta1s to this CT with beta1c = beta1s = 0.
+    #[arg(long, allow_negative_numbers = true)]
+    trim_ct: Option<f64>,
+    /// Inflow grid `R1,R2,...:PSI1,PSI2,...` (r/R, deg); default r/R 0.2..1 by 0.1, psi 0..330 by 30.
+    #[arg(long)]
+    grid: Option<String>,
+    /// JSON output (the only format).
+    #[arg(long)]
+    json: bool,
 }
 
 /// `real` (N_V = 0) or a number of virtual blades.
@@ -264,6 +315,7 @@ fn main() -> ExitCode {
         Command::Trim(a) => run_trim(&a),
         Command::Linearize(a) => run_linearize(&a),
         Command::Sweep(a) => run_sweep(&a),
+        Command::Rotor(a) => run_rotor(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -830,5 +882,102 @@ fn run_sweep(a: &SweepArgs) -> Result<(), Failure> {
             .map_err(|e| Failure(format!("cannot write {}: {e}", path.display())))?,
         None => out!("{text}"),
     }
+    Ok(())
+}
+
+/// `pitt-peters`, `peters-he` or `peters-he:M,Q`.
+fn parse_inflow(s: &str) -> Result<rotorcraft::physics::config::InflowConfig, Failure> {
+    use rotorcraft::physics::config::{InflowConfig, InflowModelName};
+    let bad = || {
+        Failure(format!(
+            "--inflow `{s}`: expected pitt-peters, peters-he or peters-he:M,Q"
+        ))
+    };
+    let (name, sizes) = match s.split_once(':') {
+        Some((n, q)) => (n, Some(q)),
+        None => (s, None),
+    };
+    let model = match name {
+        "pitt-peters" if sizes.is_none() => InflowModelName::PittPeters,
+        "peters-he" => InflowModelName::PetersHe,
+        _ => return Err(bad()),
+    };
+    let (harmonics, highest_power) = match sizes {
+        None => (None, None),
+        Some(q) => {
+            let (m, q) = q.split_once(',').ok_or_else(bad)?;
+            let m = m.trim().parse::<usize>().map_err(|_| bad())?;
+            let q = q.trim().parse::<usize>().map_err(|_| bad())?;
+            (Some(m), Some(q))
+        }
+    };
+    Ok(InflowConfig {
+        model,
+        harmonics,
+        highest_power,
+    })
+}
+
+/// `R1,R2,...:PSI1,PSI2,...` (r/R, deg) into (radii, azimuths in rad).
+fn parse_grid(s: &str) -> Result<(Vec<f64>, Vec<f64>), Failure> {
+    let bad = || {
+        Failure(format!(
+            "--grid `{s}`: expected R1,R2,...:PSI1,PSI2,... (r/R, deg)"
+        ))
+    };
+    let (r, p) = s.split_once(':').ok_or_else(bad)?;
+    let list = |t: &str| -> Result<Vec<f64>, Failure> {
+        t.split(',')
+            .map(|v| v.trim().parse::<f64>().map_err(|_| bad()))
+            .collect()
+    };
+    Ok((
+        list(r)?,
+        list(p)?.into_iter().map(f64::to_radians).collect(),
+    ))
+}
+
+fn run_rotor(a: &RotorArgs) -> Result<(), Failure> {
+    use rotorcraft::analysis::isolated_rotor::{default_grid, run, TunnelCase, TunnelControls};
+    let rotors = rotorcraft::physics::config::load_rotors(&a.rotor)?;
+    let cfg = match &a.rotor_name {
+        None => &rotors[0],
+        Some(n) => rotors.iter().find(|r| &r.name == n).ok_or_else(|| {
+            Failure(format!(
+                "--rotor-name {n}: no [[main_rotor]] of that name in {}",
+                a.rotor
+            ))
+        })?,
+    };
+    let controls = match (a.trim_ct, a.theta0, a.theta1c, a.theta1s) {
+        (Some(ct), None, None, None) => TunnelControls::TrimCt(ct),
+        (None, Some(t0), Some(t1c), Some(t1s)) => TunnelControls::Fixed {
+            theta0: t0.to_radians(),
+            theta1c: t1c.to_radians(),
+            theta1s: t1s.to_radians(),
+        },
+        _ => {
+            return Err(Failure(
+                "give either --theta0, --theta1c and --theta1s, or --trim-ct alone".into(),
+            ))
+        }
+    };
+    let (grid_r, grid_psi) = match &a.grid {
+        Some(g) => parse_grid(g)?,
+        None => default_grid(),
+    };
+    let case = TunnelCase {
+        airspeed: a.airspeed,
+        shaft_angle: a.shaft_angle.to_radians(),
+        omega: a.rpm * std::f64::consts::PI / 30.0,
+        density: a.density,
+        blades: BladeMode::from_n_v(a.blades),
+        inflow: a.inflow.as_deref().map(parse_inflow).transpose()?,
+        controls,
+        grid_r,
+        grid_psi,
+    };
+    let result = run(cfg, &case).map_err(Failure)?;
+    println!("{}", serde_json::to_string_pretty(&result.to_json())?);
     Ok(())
 }

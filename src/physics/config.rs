@@ -642,6 +642,62 @@ pub fn from_toml_str(text: &str, origin: &str) -> Result<AircraftConfig, ConfigE
     parse_in(text, origin, Some(std::path::Path::new(".")))
 }
 
+/// The main rotors of a TOML file in the aircraft-file format (its `[[main_rotor]]` tables; the
+/// rest of the file, if any, is ignored): for the isolated-rotor mode. A built-in aircraft
+/// name works too. Each rotor is validated as in an aircraft file; airfoil tables are read
+/// relative to the file's directory.
+pub fn load_rotors(name_or_path: &str) -> Result<Vec<MainRotorConfig>, ConfigError> {
+    let (text, origin, base) = match find_builtin(name_or_path) {
+        Some((name, text)) => (text.to_string(), name.to_string(), None),
+        None => {
+            let text = std::fs::read_to_string(name_or_path).map_err(|e| {
+                ConfigError::new(name_or_path, "", format!("cannot read rotor file: {e}"))
+            })?;
+            (
+                text,
+                name_or_path.to_string(),
+                Some(directory_of(name_or_path)),
+            )
+        }
+    };
+    #[derive(Deserialize)]
+    struct RotorsOnly {
+        #[serde(default)]
+        main_rotor: Vec<toml::Value>,
+    }
+    let doc: RotorsOnly = toml::from_str(&text)
+        .map_err(|e| ConfigError::new(&origin, "", e.message().to_string()))?;
+    if doc.main_rotor.is_empty() {
+        return Err(ConfigError::new(
+            &origin,
+            "main_rotor",
+            "no [[main_rotor]] table in the file",
+        ));
+    }
+    let c = Check { origin: &origin };
+    let mut out = Vec::new();
+    for (i, value) in doc.main_rotor.into_iter().enumerate() {
+        let key = format!("main_rotor[{i}]");
+        let mut rotor: MainRotorConfig = serde_path_to_error::deserialize(value).map_err(|e| {
+            ConfigError::new(
+                &origin,
+                format!("{key}.{}", e.path()),
+                e.inner().to_string(),
+            )
+        })?;
+        validate_main_rotor(&c, &key, &rotor)?;
+        if let Some(name) = &rotor.airfoil_table {
+            let table =
+                crate::physics::airfoil::load_table(name, base.as_deref()).map_err(|problem| {
+                    ConfigError::new(&origin, format!("{key}.airfoil_table"), problem)
+                })?;
+            rotor.airfoil = Some(std::sync::Arc::new(table));
+        }
+        out.push(rotor);
+    }
+    Ok(out)
+}
+
 /// [`from_toml_str`] with airfoil tables read relative to `base` (None: built-in tables only,
 /// as for the built-in aircraft).
 fn parse_in(

@@ -373,6 +373,27 @@ impl MainRotor {
         }
     }
 
+    /// The induced inflow the blades see at the disc point (x = r/R, psi) from the inflow
+    /// states, fraction of Omega R, positive down: Pitt-Peters kappa lambda0 + x (lambda1s sin
+    /// psi + lambda1c cos psi), or the wake's expansion (kappa on its m = 0 states).
+    pub fn induced_inflow_at(&self, states: &[f64], x: f64, psi: f64) -> f64 {
+        let (sp, cp) = psi.sin_cos();
+        match &self.wake {
+            None => self.induced_power_factor * states[0] + x * (states[1] * sp + states[2] * cp),
+            Some(w) => {
+                let mut poly = [0.0; MAX_POWER + 1];
+                let powers = w.highest_power + 1;
+                w.blade_polynomial(
+                    states,
+                    (sp, cp),
+                    self.induced_power_factor,
+                    &mut poly[..powers],
+                );
+                poly[..powers].iter().rev().fold(0.0, |acc, &c| acc * x + c)
+            }
+        }
+    }
+
     /// Inflow states for a uniform inflow `lambda0` (written into `out`).
     pub fn uniform_inflow_states(&self, lambda0: f64, out: &mut [f64]) {
         match &self.wake {
