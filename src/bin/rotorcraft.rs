@@ -73,9 +73,9 @@ enum Command {
     /// on all cores, with continuation along the speed axis.
     Sweep(SweepArgs),
     /// One rotor alone in a wind tunnel: hub fixed, shaft tilted by --shaft-angle (positive
-    /// aft), wind along the tunnel axis; controls theta = theta0 + theta_tw r/R + theta1s sin psi
-    /// + theta1c cos psi (psi = 0 downstream, in the sense of rotation), as in the aircraft
-    /// files, or --trim-ct (zero first-harmonic flapping). JSON on stdout.
+    /// aft), wind along the tunnel axis; controls as in the aircraft files, theta = theta0 +
+    /// theta_tw r/R + theta1s sin psi + theta1c cos psi (psi = 0 downstream, in the sense of
+    /// rotation), or --trim-ct (zero first-harmonic flapping). JSON on stdout.
     Rotor(RotorArgs),
 }
 
