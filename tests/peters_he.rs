@@ -161,3 +161,48 @@ fn periodic_trim_of_the_real_blades_with_the_wake() {
     }
     let _ = deg(0.0);
 }
+
+#[test]
+fn real_blade_n_per_rev_hub_loads_with_the_wake() {
+    // The real blades' N/rev vertical hub force over one revolution from the periodic trim, as a
+    // fraction of the mean thrust, Pitt-Peters against the wake (printed for docs/inflow.md);
+    // the wake, whose m = N harmonic the real blades force and fly through, carries more N/rev
+    // than the three-state inflow, which hardly makes the blades' N-th load harmonic.
+    use rotorcraft::physics::integrator::{real_blade_step, rk4_step};
+    for (name, n) in [("bo105", 4usize), ("aw09", 5)] {
+        for kt in [60.0, 120.0] {
+            let c = FlightCondition::level(kt * KNOT, 0.0);
+            let mut fractions = Vec::new();
+            for cfg in [
+                rotorcraft::physics::config::load_aircraft(name).unwrap(),
+                wake(name),
+            ] {
+                let model = Model::new(&cfg, BladeMode::Real).unwrap();
+                let r = trim(&model, &c, &TrimOptions::default()).unwrap();
+                let dt = real_blade_step(&model, 1.0);
+                let steps =
+                    (2.0 * std::f64::consts::PI / model.rotors[0].omega / dt).round() as usize;
+                let mut x = r.point.state.clone();
+                let (mut fz, mut psi) = (Vec::new(), Vec::new());
+                for _ in 0..steps {
+                    let o = model.outputs(&x, &r.point.controls);
+                    fz.push(o.rotors[0].hub_force.z);
+                    psi.push(x[model.slots[0].azimuth]);
+                    x = rk4_step(&model, &x, &r.point.controls, dt);
+                }
+                let mean = fz.iter().sum::<f64>() / steps as f64;
+                let (mut a, mut b) = (0.0, 0.0);
+                for (f, p) in fz.iter().zip(&psi) {
+                    a += 2.0 / steps as f64 * f * (n as f64 * p).cos();
+                    b += 2.0 / steps as f64 * f * (n as f64 * p).sin();
+                }
+                fractions.push((a * a + b * b).sqrt() / mean.abs());
+            }
+            eprintln!(
+                "{name} {kt} kt N/rev vertical hub force / thrust: Pitt-Peters {:.2e}, Peters-He {:.2e}",
+                fractions[0], fractions[1]
+            );
+            assert!(fractions[1] > fractions[0], "{name} {kt}: {fractions:?}");
+        }
+    }
+}
