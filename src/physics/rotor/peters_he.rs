@@ -496,13 +496,25 @@ fn harmonics_of(m_max: usize, sp: f64, cp: f64) -> [(f64, f64); MAX_HARMONICS + 
 }
 
 /// Solve L y = b for the set whose L entries are `entries` (row-major), by Gaussian
-/// elimination with partial pivoting on the stack.
+/// elimination with partial pivoting on the stack (in the smallest of three stack sizes that
+/// holds the set: zeroing the largest would cost more than the elimination of a small set).
 fn solve_l(entries: &[LEntry], xp: &[f64], b: &[f64], y: &mut [f64]) {
-    let n = b.len();
-    if n == 0 {
-        return;
+    match b.len() {
+        0 => {}
+        1..=12 => solve_sized::<12, 13>(entries, xp, b, y),
+        13..=20 => solve_sized::<20, 21>(entries, xp, b, y),
+        _ => solve_sized::<MAX_SET, { MAX_SET + 1 }>(entries, xp, b, y),
     }
-    let mut a = [[0.0; MAX_SET + 1]; MAX_SET];
+}
+
+fn solve_sized<const R: usize, const C: usize>(
+    entries: &[LEntry],
+    xp: &[f64],
+    b: &[f64],
+    y: &mut [f64],
+) {
+    let n = b.len();
+    let mut a = [[0.0; C]; R];
     for i in 0..n {
         for j in 0..n {
             a[i][j] = l_value(&entries[i * n + j], xp);
