@@ -53,7 +53,7 @@ def test_a_damaged_state_is_rejected_with_the_reason(slave, vr):
     state = s.fmu.getFMUstate()
     good = bytes(s.fmu.serializeFMUstate(state))
     for damaged, reason in [(good[:-3], "bytes"), (b"X" + good[1:], "magic"),
-                            (good[:8] + b"\x07" + good[9:], "version 7")]:
+                            (good[:8] + b"\x63" + good[9:], "version 99")]:
         try:
             s.fmu.deSerializeFMUstate(damaged)
         except Exception:
