@@ -23,7 +23,7 @@ fn measured(file: &str) -> Vec<(f64, f64, f64, f64)> {
             let v: Vec<f64> = l.split(',').map(|s| s.trim().parse().unwrap()).collect();
             let (psi, r, mean, std) = (v[0], v[1], v[2], v[3]);
             let diameter = [0.0, 90.0, 180.0, 270.0].contains(&psi);
-            (diameter && r <= 1.0 && r >= 0.2 && std < 0.1).then_some((psi, r, -mean, std))
+            (diameter && (0.2..=1.0).contains(&r) && std < 0.1).then_some((psi, r, -mean, std))
         })
         .collect()
 }
