@@ -297,6 +297,44 @@ pub struct MainRotorConfig {
     /// Where the hub drag acts, body axes relative to the CG, m (default: the hub `position`).
     #[serde(default)]
     pub hub_drag_position: Option<[f64; 3]>,
+    /// Inflow model (absent: Pitt-Peters, the default, bit for bit the model before this key):
+    /// `inflow = { model = "peters-he", harmonics = M, highest_power = Q }` for the Peters-He
+    /// finite-state wake (docs/inflow.md; M and Q default to the blade count N).
+    #[serde(default)]
+    pub inflow: Option<InflowConfig>,
+}
+
+/// The `inflow` table of a main rotor.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InflowConfig {
+    pub model: InflowModelName,
+    /// Peters-He azimuthal harmonics M (default N).
+    #[serde(default)]
+    pub harmonics: Option<usize>,
+    /// Peters-He highest radial power Q (default N).
+    #[serde(default)]
+    pub highest_power: Option<usize>,
+}
+
+/// The inflow models.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum InflowModelName {
+    PittPeters,
+    PetersHe,
+}
+
+impl MainRotorConfig {
+    /// The Peters-He wake's (M, Q) if the rotor uses it, with the defaults filled in.
+    pub fn peters_he(&self) -> Option<(usize, usize)> {
+        let cfg = self.inflow.as_ref()?;
+        if cfg.model != InflowModelName::PetersHe {
+            return None;
+        }
+        let (m, q) = crate::physics::rotor::peters_he::default_for_blades(self.blades);
+        Some((cfg.harmonics.unwrap_or(m), cfg.highest_power.unwrap_or(q)))
+    }
 }
 
 /// How a main rotor loses lift towards its tips.
@@ -602,6 +640,62 @@ pub fn load_aircraft_in(
 /// from the built-in tables ([`crate::physics::airfoil::BUILTIN_TABLES`]).
 pub fn from_toml_str(text: &str, origin: &str) -> Result<AircraftConfig, ConfigError> {
     parse_in(text, origin, Some(std::path::Path::new(".")))
+}
+
+/// The main rotors of a TOML file in the aircraft-file format (its `[[main_rotor]]` tables; the
+/// rest of the file, if any, is ignored): for the isolated-rotor mode. A built-in aircraft
+/// name works too. Each rotor is validated as in an aircraft file; airfoil tables are read
+/// relative to the file's directory.
+pub fn load_rotors(name_or_path: &str) -> Result<Vec<MainRotorConfig>, ConfigError> {
+    let (text, origin, base) = match find_builtin(name_or_path) {
+        Some((name, text)) => (text.to_string(), name.to_string(), None),
+        None => {
+            let text = std::fs::read_to_string(name_or_path).map_err(|e| {
+                ConfigError::new(name_or_path, "", format!("cannot read rotor file: {e}"))
+            })?;
+            (
+                text,
+                name_or_path.to_string(),
+                Some(directory_of(name_or_path)),
+            )
+        }
+    };
+    #[derive(Deserialize)]
+    struct RotorsOnly {
+        #[serde(default)]
+        main_rotor: Vec<toml::Value>,
+    }
+    let doc: RotorsOnly = toml::from_str(&text)
+        .map_err(|e| ConfigError::new(&origin, "", e.message().to_string()))?;
+    if doc.main_rotor.is_empty() {
+        return Err(ConfigError::new(
+            &origin,
+            "main_rotor",
+            "no [[main_rotor]] table in the file",
+        ));
+    }
+    let c = Check { origin: &origin };
+    let mut out = Vec::new();
+    for (i, value) in doc.main_rotor.into_iter().enumerate() {
+        let key = format!("main_rotor[{i}]");
+        let mut rotor: MainRotorConfig = serde_path_to_error::deserialize(value).map_err(|e| {
+            ConfigError::new(
+                &origin,
+                format!("{key}.{}", e.path()),
+                e.inner().to_string(),
+            )
+        })?;
+        validate_main_rotor(&c, &key, &rotor)?;
+        if let Some(name) = &rotor.airfoil_table {
+            let table =
+                crate::physics::airfoil::load_table(name, base.as_deref()).map_err(|problem| {
+                    ConfigError::new(&origin, format!("{key}.airfoil_table"), problem)
+                })?;
+            rotor.airfoil = Some(std::sync::Arc::new(table));
+        }
+        out.push(rotor);
+    }
+    Ok(out)
 }
 
 /// [`from_toml_str`] with airfoil tables read relative to `base` (None: built-in tables only,
@@ -1061,6 +1155,20 @@ fn validate_main_rotor(c: &Check, p: &str, r: &MainRotorConfig) -> Result<(), Co
                 r.radial_stations
             ),
         ));
+    }
+    if let Some(inflow) = &r.inflow {
+        if inflow.model == InflowModelName::PittPeters
+            && (inflow.harmonics.is_some() || inflow.highest_power.is_some())
+        {
+            return Err(c.fail(
+                k("inflow"),
+                "harmonics and highest_power belong to model = \"peters-he\"".to_string(),
+            ));
+        }
+    }
+    if let Some((m, q)) = r.peters_he() {
+        crate::physics::rotor::peters_he::PetersHe::new(m, q, r.blades, r.radial_stations)
+            .map_err(|e| c.fail(k("inflow"), e))?;
     }
     Ok(())
 }
