@@ -1,6 +1,6 @@
 //! The inflow against NASA Langley's laser-velocimeter measurements (Elliott et al. 1988, Hoad
 //! et al. 1989; data/nasa_inflow/README.md): the isolated rotor of
-//! aircraft/nasa_langley_4blade.toml trimmed to CT = 0.0064 with zero first-harmonic flapping
+//! data/nasa_inflow/nasa_langley_4blade.toml trimmed to CT = 0.0064 with zero first-harmonic flapping
 //! at the reports' tunnel speeds and shaft angles, real blades, time-averaged induced inflow
 //! along the longitudinal (psi = 0, 180 deg) and lateral (90, 270 deg) diameters, for
 //! Pitt-Peters and the Peters-He wake with few (M = Q = 4, 15 states) and many (M = Q = 8,
@@ -36,7 +36,7 @@ fn rms(v: impl Iterator<Item = f64>) -> f64 {
 #[test]
 fn inflow_against_the_nasa_langley_measurements() {
     let path = format!(
-        "{}/aircraft/nasa_langley_4blade.toml",
+        "{}/data/nasa_inflow/nasa_langley_4blade.toml",
         env!("CARGO_MANIFEST_DIR")
     );
     let rotor = &load_rotors(&path).unwrap()[0];

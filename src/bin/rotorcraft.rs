@@ -12,7 +12,7 @@ use rotorcraft::analysis::condition::{FlightCondition, KNOT};
 use rotorcraft::analysis::linearize::{linearize, LinearizationMethod};
 use rotorcraft::analysis::sweep::{database, sweep, Grid, SweepOptions};
 use rotorcraft::analysis::trim::{trim, TrimOptions, TrimReport};
-use rotorcraft::{Controls, Model, VirtualFlap};
+use rotorcraft::{BladeMode, Controls, Model, VirtualFlap};
 use serde_json::{json, Value};
 use std::io::Write as _;
 use std::process::ExitCode;
@@ -100,7 +100,7 @@ struct RotorArgs {
     #[arg(long, default_value_t = 1.225, allow_negative_numbers = true)]
     density: f64,
     /// `real` or a number of virtual blades N_V.
-    #[arg(long, default_value = "real", value_parser = parse_blades)]
+    #[arg(long, default_value = "real", value_parser = api::parse_blades)]
     blades: usize,
     /// `pitt-peters`, `peters-he` or `peters-he:M,Q` (default: the rotor table's).
     #[arg(long)]

@@ -120,6 +120,7 @@ const TEST_STEPS: &[Step] = &[
     ("independent importers", importers::ensure),
     ("FMU pytest suite", test_fmu),
     ("Python package", wheel::test),
+    ("API documentation", test_api_docs),
     ("workspace tests", test_workspace),
 ];
 
@@ -331,6 +332,18 @@ fn test_fmu(ctx: &Ctx) -> Result<(), String> {
 
 fn test_doc(ctx: &Ctx) -> Result<(), String> {
     run(ctx, &ctx.cargo, &["test", "--workspace", "--doc"])
+}
+
+/// `cargo doc --workspace --no-deps` with every rustdoc warning an error (broken intra-doc
+/// links, links to private items, the exporter crates' missing docs).
+fn test_api_docs(ctx: &Ctx) -> Result<(), String> {
+    let deny: OsString = "-D warnings".into();
+    run_env(
+        ctx,
+        &ctx.cargo,
+        &["doc", "--workspace", "--no-deps"],
+        &[("RUSTDOCFLAGS", &deny)],
+    )
 }
 
 fn bench(ctx: &Ctx) -> Result<(), String> {

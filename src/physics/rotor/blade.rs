@@ -172,9 +172,9 @@ pub fn blade_loads_at(
 /// needs back (the Peters-He wake, [`super::peters_he`]).
 pub struct WakeBlade<'a> {
     /// Induced inflow along the blade as a polynomial in x = r/R, fraction of Omega R,
-    /// positive down through the disc: lambda_i(x) = sum_p coefficients[p] x^p.
+    /// positive down through the disc: lambda_i(x) = sum_p `coefficients[p]` x^p.
     pub coefficients: &'a [f64],
-    /// Written: moments[p] = sum over the elements of dL x^p, N, with dL the element's
+    /// Written: `moments[p]` = sum over the elements of dL x^p, N, with dL the element's
     /// aerodynamic force along the shaft (up, the thrust direction); as many as `coefficients`.
     pub moments: &'a mut [f64],
 }

@@ -1,13 +1,15 @@
 //! Pitt-Peters three-state dynamic inflow (DESIGN.md 3.4), Peters-HaQuang mass-flow form:
 //!
+//! ```text
 //!   [M] d(lambda_w)/dt / Omega + [V][L~]^-1 lambda_w = {C_T, -C_L, -C_M}_w
+//! ```
 //!
 //! in hub wind axes (x_w along the in-plane motion of the hub). lambda = (lambda0, lambda1s,
 //! lambda1c), positive down through the disc. C_L, C_M are the aerodynamic roll and pitch moment
 //! coefficients about the hub (right-handed hub axes), so lift concentrated on the advancing
 //! side (C_L < 0) raises lambda1s and lift over the tail (C_M < 0) raises lambda1c.
-//! [L~] = [[1/2, 0, -15pi/64 X], [0, 2(1+X^2), 0], [15pi/64 X, 0, 2(1-X^2)]], X = tan(chi/2),
-//! chi the wake skew angle; [V] = diag(V_T, V, V), V_T = sqrt(mu^2 + lambda^2),
+//! `[L~] = [[1/2, 0, -15pi/64 X], [0, 2(1+X^2), 0], [15pi/64 X, 0, 2(1-X^2)]]`, X = tan(chi/2),
+//! chi the wake skew angle; `[V] = diag(V_T, V, V)`, V_T = sqrt(mu^2 + lambda^2),
 //! V = (mu^2 + lambda (lambda + lambda0)) / V_T, lambda = lambda0 + mu_z the total inflow.
 //! Steady hover gives lambda0 = C_T / (2 V_T) = sqrt(C_T / 2).
 

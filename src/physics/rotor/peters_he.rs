@@ -17,9 +17,9 @@
 //!
 //! The states obey, in wind axes and the nondimensional time Omega t (a star: d/d(Omega t)),
 //!
-//!   K_n^m alpha* + [V][L^c]^-1 alpha = tau^c / 2,   K_n^m beta* + [V][L^s]^-1 beta = tau^s / 2,
+//!   `K_n^m alpha* + [V][L^c]^-1 alpha = tau^c / 2`,   `K_n^m beta* + [V][L^s]^-1 beta = tau^s / 2`,
 //!
-//! with the apparent masses K_n^m = (2/pi) H_n^m, the mass-flow matrix [V] = diag(V_T for the
+//! with the apparent masses K_n^m = (2/pi) H_n^m, the mass-flow matrix `[V]` = diag(V_T for the
 //! axisymmetric (m = 0) states, V for all others; see below), V_T = sqrt(mu^2 + lambda^2), V = (mu^2 + lambda (lambda +
 //! lambda_m)) / V_T, lambda_m = sqrt(3) alpha_1^0 the (0, 1) state's (uniform) inflow and lambda
 //! = lambda_m + mu_z the total through-flow, and the skewed-wake matrices, X = tan(chi/2):
@@ -51,7 +51,7 @@
 //! Galerkin-weighted inflow exceeds the disc mean; more axisymmetric states bring the mean
 //! inflow to momentum theory (docs/inflow.md, test below). Pitt-Peters instead uses L_11 = 1/2.
 //!
-//! One deliberate departure from the published [V], which gives V_T to the (0, 1) state only:
+//! One deliberate departure from the published `[V]`, which gives V_T to the (0, 1) state only:
 //! here every axisymmetric state (m = 0) has V_T. The (0, n > 1) states carry the part of a
 //! steady axisymmetric loading that the elliptic (0, 1) pressure misses; with V (= 2 V_T in
 //! hover) they get half the gain of the (0, 1) state and a uniformly loaded hovering disc does
@@ -92,7 +92,7 @@ pub fn h_factor(m: usize, n: usize) -> f64 {
         / (double_factorial(n + m) * double_factorial(n - m))
 }
 
-/// The coefficients of phi_n^m(x) = sum_p c[p] x^p (nonzero for p = m, m+2, ..., n-1).
+/// The coefficients of phi_n^m(x) = sum_p `c[p]` x^p (nonzero for p = m, m+2, ..., n-1).
 pub fn shape_coefficients(m: usize, n: usize) -> [f64; MAX_POWER + 1] {
     let mut c = [0.0; MAX_POWER + 1];
     let norm = ((2 * n + 1) as f64 * h_factor(m, n)).sqrt();
@@ -298,7 +298,7 @@ impl PetersHe {
     }
 
     /// Coefficients of the induced inflow along a blade at azimuth (sin psi, cos psi), hub
-    /// axes, as a polynomial in x (written into `out`, length Q + 1): sum_p out[p] x^p =
+    /// axes, as a polynomial in x (written into `out`, length Q + 1): sum_p `out[p]` x^p =
     /// lambda_i(x, psi). `axisymmetric_factor` multiplies the m = 0 states (the induced-power
     /// factor kappa).
     pub fn blade_polynomial(
