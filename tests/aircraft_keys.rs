@@ -4,7 +4,9 @@
 
 use std::collections::BTreeMap;
 
-use rotorcraft::physics::config::{AircraftConfig, Rotation, TailRotation, TipLossModel};
+use rotorcraft::physics::config::{
+    AircraftConfig, InflowModelName, Rotation, TailRotation, TipLossModel,
+};
 use serde_reflection::{ContainerFormat, Named, Samples, Tracer, TracerConfig};
 
 const REFERENCE: &str = include_str!("../docs/aircraft-file.md");
@@ -21,6 +23,7 @@ fn accepted_keys() -> BTreeMap<String, Vec<String>> {
     tracer.trace_simple_type::<Rotation>().unwrap();
     tracer.trace_simple_type::<TailRotation>().unwrap();
     tracer.trace_simple_type::<TipLossModel>().unwrap();
+    tracer.trace_simple_type::<InflowModelName>().unwrap();
     let registry = tracer
         .registry()
         .expect("every enum of the aircraft file traced (add new ones above)");
