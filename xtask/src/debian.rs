@@ -69,20 +69,17 @@ pub fn unpack(ctx: &Ctx, packages: &[String], dir: &Path, prefix: &Path) -> Resu
     std::fs::create_dir_all(prefix).map_err(|e| format!("{}: {e}", prefix.display()))?;
     let mut args = vec!["download".to_string()];
     args.extend(packages.iter().cloned());
-    let status = Command::new("apt-get")
-        .args(&args)
-        .current_dir(dir)
-        .status()
-        .map_err(|e| format!("apt-get could not be started: {e}"))?;
-    if !status.success() {
-        // Stale or missing package lists: update once and retry.
-        run(ctx, &OsString::from("apt-get"), &["update", "-q"])?;
-        let status = Command::new("apt-get")
+    let download = || {
+        Command::new("apt-get")
             .args(&args)
             .current_dir(dir)
             .status()
-            .map_err(|e| format!("apt-get could not be started: {e}"))?;
-        if !status.success() {
+            .map_err(|e| format!("apt-get could not be started: {e}"))
+    };
+    if !download()?.success() {
+        // Stale or missing package lists: update once and retry.
+        run(ctx, &OsString::from("apt-get"), &["update", "-q"])?;
+        if !download()?.success() {
             return Err(format!("apt-get download {} failed", packages.join(" ")));
         }
     }

@@ -145,10 +145,8 @@ mod tests {
         }
     }
 
-    /// Every relative link of the README and the guide points at a file that exists.
-    #[test]
-    fn every_relative_link_resolves() {
-        let root = root();
+    /// The README and every chapter of the guide.
+    fn pages(root: &std::path::Path) -> Vec<std::path::PathBuf> {
         let mut pages = vec![root.join("README.md")];
         for entry in std::fs::read_dir(root.join("docs")).unwrap() {
             let path = entry.unwrap().path();
@@ -156,6 +154,14 @@ mod tests {
                 pages.push(path);
             }
         }
+        pages
+    }
+
+    /// Every relative link of the README and the guide points at a file that exists.
+    #[test]
+    fn every_relative_link_resolves() {
+        let root = root();
+        let pages = pages(&root);
         assert!(pages.len() > 10, "{pages:?}");
         let mut broken = Vec::new();
         for page in &pages {
@@ -179,13 +185,7 @@ mod tests {
     #[test]
     fn every_named_repository_file_exists() {
         let root = root();
-        let mut pages = vec![root.join("README.md")];
-        for entry in std::fs::read_dir(root.join("docs")).unwrap() {
-            let path = entry.unwrap().path();
-            if path.extension().is_some_and(|e| e == "md") {
-                pages.push(path);
-            }
-        }
+        let pages = pages(&root);
         let tops = [
             "src/",
             "tests/",
