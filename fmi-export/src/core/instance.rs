@@ -341,10 +341,10 @@ impl<M: FmuModel> Instance<M> {
             for (vr, slot) in vrs.iter().zip(values.iter_mut()) {
                 let value = s.get_value(*vr)?;
                 let kind = value.kind();
-                let version = s.ctx.version;
-                let name = s.variable_name(*vr);
+                // The name only for the message: a read of many values allocates nothing.
                 *slot = convert(value).ok_or_else(|| {
-                    wrong_type(version, *vr, &name, kind, expected_kind(function))
+                    let name = s.variable_name(*vr);
+                    wrong_type(s.ctx.version, *vr, &name, kind, expected_kind(function))
                 })?;
             }
             Ok(Status::Ok)

@@ -149,6 +149,11 @@ fn nan_inputs_and_wrong_types_are_rejected_naming_the_variable() {
     assert!(last_error(&log).contains("unknown value reference 999"));
     let mut b = [false];
     assert_eq!(i.get_boolean(&[VR_Q], &mut b), Status::Error);
+    let e = last_error(&log);
+    assert!(
+        e.contains("`q` (value reference") && e.contains("Real"),
+        "{e}"
+    );
     assert_eq!(
         i.set_real(&[VR_D_THETA0, VR_D_THETA1C], &[0.0]),
         Status::Error
