@@ -290,19 +290,7 @@ fn test_fmu(ctx: &Ctx) -> Result<(), String> {
             return Err(format!("{} is missing: run `cargo xtask fmu`", f.display()));
         }
     }
-    run(
-        ctx,
-        &ctx.cargo,
-        &[
-            "build",
-            "--release",
-            "--package",
-            "rotorcraft",
-            "--bin",
-            "rotorcraft",
-        ],
-    )?;
-    let cli = ctx.root.join("target").join("release").join("rotorcraft");
+    let cli = release_cli(ctx)?;
     let non_default = ctx.root.join(NON_DEFAULT_FMU_DIR).into_os_string();
     let fmi_sim = importers::fmi_sim_path(ctx).into_os_string();
     let envs = [
@@ -328,6 +316,23 @@ fn test_fmu(ctx: &Ctx) -> Result<(), String> {
         ],
         &envs,
     )
+}
+
+/// The release build of the `rotorcraft` CLI (the tests and the study compare with it); its path.
+fn release_cli(ctx: &Ctx) -> Result<PathBuf, String> {
+    run(
+        ctx,
+        &ctx.cargo,
+        &[
+            "build",
+            "--release",
+            "--package",
+            "rotorcraft",
+            "--bin",
+            "rotorcraft",
+        ],
+    )?;
+    Ok(ctx.root.join("target").join("release").join("rotorcraft"))
 }
 
 fn test_doc(ctx: &Ctx) -> Result<(), String> {

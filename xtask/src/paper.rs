@@ -11,12 +11,7 @@ pub const REPORT_DIR: &str = "target/paper";
 
 pub fn run_study(ctx: &Ctx) -> Result<(), String> {
     let fmu = fmu::package(ctx)?;
-    run(
-        ctx,
-        &ctx.cargo,
-        &["build", "--release", "--bin", "rotorcraft"],
-    )?;
-    let cli = ctx.root.join("target").join("release").join("rotorcraft");
+    let cli = crate::release_cli(ctx)?;
     // The study trims and linearizes through the Python package (xtask/paper/cli.py).
     let (python, _) = crate::wheel::install(ctx)?;
     let out = ctx.root.join(REPORT_DIR);

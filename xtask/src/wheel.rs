@@ -139,19 +139,7 @@ pub fn test(ctx: &Ctx) -> Result<(), String> {
         return Err("the wheel does not import in a fresh venv".into());
     }
     let dir = ctx.root.join("target").join("fmu");
-    let cli = ctx.root.join("target").join("release").join("rotorcraft");
-    run(
-        ctx,
-        &ctx.cargo,
-        &[
-            "build",
-            "--release",
-            "--package",
-            "rotorcraft",
-            "--bin",
-            "rotorcraft",
-        ],
-    )?;
+    let cli = crate::release_cli(ctx)?;
     let envs = [
         (
             "ROTORCRAFT_FMU",
